@@ -19,6 +19,7 @@ from fastapi import FastAPI
 
 from service import problems, store
 from service.auth import configured_key_hashes
+from service.dashboard import install as install_dashboard
 from service.db.engine import open_database
 from service.db.migrate import upgrade_to_head
 from service.deps import ServiceState
@@ -48,6 +49,7 @@ Jobs are `queued` -> `running` -> `succeeded` | `failed` | `cancelled` (`cancell
 cancel). `Idempotency-Key` makes a retried POST return the same job. Errors are RFC 9457
 `application/problem+json` naming the field and the rule. With API keys configured, send
 `Authorization: Bearer <key>`. Kinds, their request and result schemas and the limits: `GET /v1/meta`.
+The web dashboard (job list, submit form, live progress, results, sweeps) is at `/`.
 """
 
 
@@ -100,6 +102,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     evaluations = evaluate_router(registry)
     if evaluations is not None:
         app.include_router(evaluations)
+    install_dashboard(app, registry)
     _add_problem_schema(app)
     return app
 

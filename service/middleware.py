@@ -1,5 +1,6 @@
-"""ASGI middleware guarding request bodies: a size limit (413) and JSON-only content types (415), both
-answered with problem+json before the application reads a byte of the body."""
+"""ASGI middleware guarding request bodies: a size limit (413) and, on the JSON API, JSON-only content types
+(415), both answered with problem+json before the application reads a byte of the body. The dashboard's
+HTML forms post `application/x-www-form-urlencoded` outside the API prefix; they get the size limit only."""
 
 from __future__ import annotations
 
@@ -17,11 +18,15 @@ def _is_json(content_type: str) -> bool:
     return media == "application/json" or (media.startswith("application/") and media.endswith("+json"))
 
 
-class BodyGuard:
-    """Reject bodies above `max_bytes` (by Content-Length or while streaming) and non-JSON bodies."""
+FORM_MEDIA_TYPE = "application/x-www-form-urlencoded"
 
-    def __init__(self, app: ASGIApp, max_bytes: int) -> None:
-        self.app, self.max_bytes = app, max_bytes
+
+class BodyGuard:
+    """Reject bodies above `max_bytes` (by Content-Length or while streaming); non-JSON bodies under
+    `json_prefix` (the API), and bodies other than JSON or an urlencoded form elsewhere."""
+
+    def __init__(self, app: ASGIApp, max_bytes: int, json_prefix: str = "/v1/") -> None:
+        self.app, self.max_bytes, self.json_prefix = app, max_bytes, json_prefix
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http" or scope["method"] not in BODY_METHODS:
@@ -45,8 +50,12 @@ class BodyGuard:
             chunks.append(chunk)
             more = message.get("more_body", False)
         body = b"".join(chunks)
-        if body and not _is_json(headers.get("content-type", "")):
-            detail = f"Content-Type must be application/json, got {headers.get('content-type', 'none')!r}"
+        content_type = headers.get("content-type", "")
+        is_form = content_type.split(";", 1)[0].strip().lower() == FORM_MEDIA_TYPE
+        api = scope.get("path", "").startswith(self.json_prefix)
+        if body and not _is_json(content_type) and (api or not is_form):
+            allowed = "application/json" if api else f"application/json or {FORM_MEDIA_TYPE}"
+            detail = f"Content-Type must be {allowed}, got {headers.get('content-type', 'none')!r}"
             await self._reject(scope, send, 415, "unsupported-media-type", detail)
             return
         replayed = False

@@ -235,7 +235,7 @@ def jobs_router(registry: KindRegistry, max_page_size: int = 100) -> APIRouter:
                 )
             start = int(last_event_id)
         return StreamingResponse(
-            _stream(request, state, tenant, job_id, start),
+            event_stream(request, state, tenant, job_id, start),
             media_type=SSE_MEDIA_TYPE,
             headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"},
         )
@@ -243,7 +243,7 @@ def jobs_router(registry: KindRegistry, max_page_size: int = 100) -> APIRouter:
     return router
 
 
-async def _stream(request: Request, state, tenant: str, job_id: str, last: int):
+async def event_stream(request: Request, state, tenant: str, job_id: str, last: int):
     """Send every event after `last`, then follow the job until it finishes; ends with `event: end`."""
     settings = state.settings
     yield f"retry: {int(settings.sse_poll_s * 4000)}\n\n"

@@ -1,0 +1,45 @@
+"""The web dashboard, served by the service's own app at `/` (the way optuna-dashboard serves a study).
+
+Server-rendered HTML (Jinja2) that reads the same store as the API, readable without JavaScript; a small
+script (static/dashboard.js) follows a running job through the SSE stream and refreshes lists. Every asset
+ships in this package: the machines it runs on have no internet. Pages are left out of the OpenAPI schema.
+
+    install(app, registry)   # create_app does this
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from fastapi import FastAPI, Request
+from fastapi.responses import HTMLResponse, RedirectResponse
+from fastapi.staticfiles import StaticFiles
+
+from service.dashboard.render import PageError, Pages
+from service.dashboard.session import CsrfTokens, LoginRequired, login_url
+from service.kinds import KindRegistry
+
+STATIC_DIR = Path(__file__).parent / "static"
+
+
+def install(app: FastAPI, registry: KindRegistry) -> None:
+    """Add the dashboard's routes, its static files at /static and its HTML error pages to `app`."""
+    from service.dashboard.jobs import jobs_pages
+    from service.dashboard.login import login_pages
+    from service.dashboard.sweeps import sweeps_pages
+
+    pages = Pages(CsrfTokens())
+    app.include_router(login_pages(pages))
+    app.include_router(jobs_pages(pages, registry))
+    app.include_router(sweeps_pages(pages))
+    app.mount("/static", StaticFiles(directory=STATIC_DIR), name="static")
+
+    async def on_login_required(request: Request, exc: LoginRequired) -> RedirectResponse:
+        url = login_url(exc.next_path) + ("&expired=1" if exc.reason else "")
+        return RedirectResponse(url, status_code=303)
+
+    async def on_page_error(request: Request, exc: PageError) -> HTMLResponse:
+        return pages.error(request, exc)
+
+    app.add_exception_handler(LoginRequired, on_login_required)
+    app.add_exception_handler(PageError, on_page_error)

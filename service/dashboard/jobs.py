@@ -1,0 +1,195 @@
+"""Job pages: the list (`/`), the submit form, a job's live detail, its result, and the parts the page
+script fetches (list rows, convergence charts, the SSE stream, plot images), all behind the viewer's key."""
+
+# No `from __future__ import annotations`: FastAPI reads the route annotations at run time.
+
+import secrets
+from typing import Annotated, Any
+
+from fastapi import APIRouter, Header, Query, Request
+from fastapi.responses import FileResponse, HTMLResponse, RedirectResponse, Response, StreamingResponse
+
+from service import store
+from service.dashboard import charts, forms, views
+from service.dashboard.render import PageError, Pages, svg
+from service.dashboard.session import Viewer
+from service.deps import State
+from service.kinds import KindRegistry
+from service.routes.common import decode_page_token, encode_page_token
+from service.routes.jobs import SSE_MEDIA_TYPE, event_stream
+from service.schemas import JobState
+
+PAGE_SIZE = 25
+MAX_CHART_EVENTS = 5000
+TRUCK_KIND = "truck"
+
+
+def _job_or_404(state: State, tenant: str, job_id: str) -> Any:
+    job = store.get_job(state.db, tenant, job_id)
+    if job is None:
+        raise PageError(404, f"There is no job {job_id} (it may have been deleted).")
+    return job
+
+
+def convergence_charts(state: State, job_id: str) -> dict[str, Any]:
+    """The two live charts of a job from its stored progress events: inconsistency (log) and objective."""
+    rows = store.list_events(state.db, job_id, after=0, limit=MAX_CHART_EVENTS)
+    points = views.convergence_points(r.data for r in rows if r.type == "progress")
+    return {
+        "inconsistency_svg": svg(charts.line_chart_svg(
+            [charts.Series("max inconsistency", points.evaluations, points.inconsistency)],
+            title="ATC inconsistency", x_label="evaluations", y_label="relative inconsistency",
+            log_y=True, chart_id="chart-inconsistency")),
+        "objective_svg": svg(charts.line_chart_svg(
+            [charts.Series("best objective", points.evaluations, points.objective)],
+            title="Objective of the element being solved", x_label="evaluations", y_label="objective",
+            chart_id="chart-objective")),
+        "points": len(points.evaluations),
+        "last_event_id": rows[-1].seq if rows else 0,
+    }
+
+
+def jobs_pages(pages: Pages, registry: KindRegistry) -> APIRouter:
+    router = APIRouter(include_in_schema=False)
+    form_fields = forms.truck_form_fields() if TRUCK_KIND in registry else ()
+
+    @router.get("/", response_class=HTMLResponse)
+    def job_list(
+        request: Request,
+        state: State,
+        viewer: Viewer,
+        job_state: Annotated[str, Query(alias="state", max_length=20)] = "",
+        page_token: Annotated[str | None, Query(max_length=400)] = None,
+        fragment: bool = False,
+    ) -> Response:
+        if job_state and job_state not in {s.value for s in JobState}:
+            raise PageError(400, f"state: must be one of {[s.value for s in JobState]} or empty (all), "
+                                 f"got {job_state!r}")
+        try:
+            after = decode_page_token(page_token)
+        except Exception as exc:  # the API's ProblemError; here an HTML page
+            raise PageError(400, "page_token: not a token this dashboard gave") from exc
+        rows = store.list_jobs(state.db, viewer, states=[job_state] if job_state else [], after=after,
+                               limit=PAGE_SIZE + 1)
+        next_token = (encode_page_token(rows[PAGE_SIZE - 1].created_at, rows[PAGE_SIZE - 1].id)
+                      if len(rows) > PAGE_SIZE else None)
+        context = {"rows": [views.job_row(r) for r in rows[:PAGE_SIZE]], "job_state": job_state,
+                   "states": [s.value for s in JobState], "next_token": next_token,
+                   "can_submit": bool(form_fields)}
+        name = "_job_rows.html" if fragment else "jobs.html"
+        return pages.render(request, name, context, tenant=viewer)
+
+    def form_page(request: Request, viewer: str, values: dict[str, str],
+                  errors: forms.FormErrors | None, status: int = 200) -> Response:
+        if not form_fields:
+            raise PageError(404, "This service has no truck job kind, so there is no submit form.")
+        context = {"fields": form_fields, "values": values, "errors": errors or forms.FormErrors({}, []),
+                   "nonce": secrets.token_urlsafe(16)}
+        return pages.render(request, "new_job.html", context, status=status, tenant=viewer)
+
+    @router.get("/jobs/new", response_class=HTMLResponse)
+    def new_job_form(request: Request, viewer: Viewer) -> Response:
+        return form_page(request, viewer, forms.default_values(form_fields) if form_fields else {}, None)
+
+    @router.post("/jobs/new", response_class=HTMLResponse)
+    async def submit_job(request: Request, state: State, viewer: Viewer) -> Response:
+        posted = await forms.read_form(request)
+        pages.check_csrf(request, viewer, posted.get("csrf_token"))
+        if not form_fields:
+            raise PageError(404, "This service has no truck job kind, so there is no submit form.")
+        body = forms.job_body(form_fields, posted, TRUCK_KIND)
+        spec, errors = forms.validate(registry[TRUCK_KIND], body, state.settings, form_fields)
+        if spec is None:
+            return form_page(request, viewer, posted, errors, status=422)
+        new = store.NewJob(kind=TRUCK_KIND, spec=spec.model_dump(mode="json"))
+        try:
+            job, created = store.create_job(
+                state.db, viewer, new, idempotency_key=forms.idempotency_key(posted.get("nonce", ""), body),
+                max_queued=state.settings.max_queued_jobs)
+        except store.QueueFull as exc:
+            return form_page(request, viewer, posted, forms.FormErrors({}, [str(exc)]), status=429)
+        if created:
+            state.wake_runner()
+        return RedirectResponse(f"/jobs/{job.id}", status_code=303)
+
+    @router.get("/jobs/{job_id}", response_class=HTMLResponse)
+    def job_detail(request: Request, state: State, viewer: Viewer, job_id: str) -> Response:
+        job = _job_or_404(state, viewer, job_id)
+        row = views.job_row(job)
+        context = {"job": job, "row": row, "progress": job.progress or {},
+                   "has_result": job.state == JobState.succeeded, **convergence_charts(state, job_id)}
+        return pages.render(request, "job.html", context, tenant=viewer)
+
+    @router.get("/jobs/{job_id}/convergence", response_class=HTMLResponse)
+    def job_convergence(request: Request, state: State, viewer: Viewer, job_id: str) -> Response:
+        _job_or_404(state, viewer, job_id)
+        return pages.render(request, "_convergence.html", convergence_charts(state, job_id), tenant=viewer)
+
+    @router.get("/jobs/{job_id}/events")
+    async def job_events(
+        request: Request, state: State, viewer: Viewer, job_id: str,
+        after: Annotated[int, Query(ge=0, le=2**31 - 1)] = 0,
+        last_event_id: Annotated[str | None, Header(max_length=20)] = None,
+    ) -> Response:
+        """The API's SSE stream for the page script (an EventSource cannot send a Bearer header)."""
+        _job_or_404(state, viewer, job_id)
+        start = int(last_event_id) if last_event_id and last_event_id.strip().isdigit() else after
+        return StreamingResponse(event_stream(request, state, viewer, job_id, start),
+                                 media_type=SSE_MEDIA_TYPE,
+                                 headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"})
+
+    @router.post("/jobs/{job_id}/cancel")
+    async def cancel_job(request: Request, state: State, viewer: Viewer, job_id: str) -> Response:
+        posted = await forms.read_form(request)
+        pages.check_csrf(request, viewer, posted.get("csrf_token"))
+        if store.cancel_job(state.db, viewer, job_id) is None:
+            raise PageError(404, f"There is no job {job_id}.")
+        return RedirectResponse(f"/jobs/{job_id}", status_code=303)
+
+    @router.post("/jobs/{job_id}/delete")
+    async def delete_job(request: Request, state: State, viewer: Viewer, job_id: str) -> Response:
+        posted = await forms.read_form(request)
+        pages.check_csrf(request, viewer, posted.get("csrf_token"))
+        try:
+            deleted = store.delete_job(state.db, viewer, job_id, state.settings.plots_dir)
+        except store.NotFinished as exc:
+            raise PageError(409, str(exc)) from exc
+        if deleted is None:
+            raise PageError(404, f"There is no job {job_id}.")
+        return RedirectResponse("/", status_code=303)
+
+    @router.get("/jobs/{job_id}/result", response_class=HTMLResponse)
+    def job_result(request: Request, state: State, viewer: Viewer, job_id: str) -> Response:
+        job = _job_or_404(state, viewer, job_id)
+        if job.state != JobState.succeeded:
+            raise PageError(409, f"Job {job_id} is {job.state}" + (f": {job.error}" if job.error else "")
+                                 + "; a result exists once it succeeded.")
+        result = store.get_result(state.db, job_id)
+        if result is None:
+            raise PageError(404, f"There is no job {job_id}.")
+        context = {"job": job, "result": result.data, "summary": result.summary, "plots": result.plots,
+                   "history_svg": _history_chart(result.data)}
+        return pages.render(request, "result.html", context, tenant=viewer)
+
+    @router.get("/jobs/{job_id}/plots/{name}.png")
+    def job_plot(state: State, viewer: Viewer, job_id: str, name: str) -> Response:
+        _job_or_404(state, viewer, job_id)
+        result = store.get_result(state.db, job_id)
+        if result is None or name not in result.plots:
+            raise PageError(404, f"Job {job_id} has no plot {name!r}.")
+        return FileResponse(state.settings.plots_dir / job_id / f"{name}.png", media_type="image/png")
+
+    return router
+
+
+def _history_chart(result: dict[str, Any]) -> Any:
+    """Inconsistency per ATC iteration of a finished truck run (None for kinds without a history)."""
+    history = result.get("history")
+    if not isinstance(history, list) or not history:
+        return None
+    xs = [float(h["iteration"]) for h in history]
+    ys = [float(h["max_inconsistency"]) for h in history]
+    return svg(charts.line_chart_svg([charts.Series("max inconsistency", xs, ys)],
+                                     title="Inconsistency per ATC iteration", x_label="ATC iteration",
+                                     y_label="relative inconsistency", log_y=True, chart_id="chart-history"))
+

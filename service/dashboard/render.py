@@ -1,0 +1,65 @@
+"""Rendering: the Jinja2 environment (autoescaped, with the dashboard's number filters) and HTML errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from fastapi import Request
+from fastapi.responses import HTMLResponse
+from fastapi.templating import Jinja2Templates
+from markupsafe import Markup
+
+from service.dashboard import views
+from service.dashboard.session import CsrfTokens, tenant_of_request
+
+TEMPLATES_DIR = Path(__file__).parent / "templates"
+
+
+class PageError(Exception):
+    """Answer a page request with an HTML error page (404 for an unknown job, 400 for a bad filter)."""
+
+    def __init__(self, status: int, message: str) -> None:
+        super().__init__(message)
+        self.status, self.message = status, message
+
+
+class Pages:
+    """The templates and the CSRF tokens every page route shares."""
+
+    def __init__(self, csrf: CsrfTokens) -> None:
+        self.csrf = csrf
+        self.templates = Jinja2Templates(directory=TEMPLATES_DIR)
+        env = self.templates.env
+        env.filters["num"] = views.format_number
+        env.filters["duration"] = views.format_duration
+        env.filters["label"] = views.label
+        env.globals["finished"] = views.is_finished
+
+    def render(self, request: Request, name: str, context: dict[str, Any], status: int = 200,
+               tenant: str | None = None) -> HTMLResponse:
+        """`name` with `context`, plus what the layout needs: the viewer and a CSRF token for forms."""
+        state = request.app.state.service
+        viewer = tenant if tenant is not None else (tenant_of_request(state, request) if state else None)
+        context = {
+            "viewer": viewer,
+            "auth": bool(state and state.key_hashes),
+            "csrf_token": self.csrf.issue(viewer, request) if viewer else "",
+            **context,
+        }
+        response = self.templates.TemplateResponse(request, name, context, status_code=status)
+        response.headers["Cache-Control"] = "no-store"
+        return response
+
+    def error(self, request: Request, exc: PageError) -> HTMLResponse:
+        return self.render(request, "error.html", {"status": exc.status, "message": exc.message}, exc.status)
+
+    def check_csrf(self, request: Request, tenant: str, token: str | None) -> None:
+        if not self.csrf.valid(tenant, request, token):
+            raise PageError(403, "This form has expired or did not come from this dashboard: reload the page "
+                                 "and submit it again.")
+
+
+def svg(markup: str) -> Markup:
+    """Inline SVG made by service.dashboard.charts (which escapes every text it writes)."""
+    return Markup(markup)

@@ -1,0 +1,84 @@
+"""Who is looking at the dashboard: the API key kept in a session cookie, and CSRF tokens for its forms.
+
+A browser cannot put `Authorization: Bearer` on a link, an `<img>` or an `EventSource`, so the dashboard's
+pages take the key from an HttpOnly, SameSite=Strict cookie without an expiry: entered once on /login, kept
+for the browser session, never readable by page scripts. The cookie holds the key itself (the service only
+keeps hashes), so rotating a key in the service's configuration logs its browsers out. Without API keys the
+service has the single tenant `local` and the dashboard asks for nothing.
+
+Every form POST carries a CSRF token: an HMAC, under a secret drawn when the app is built, of the tenant and
+the cookie. Another site can make a browser send the cookie (SameSite aside) but cannot read the token.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import hmac
+import secrets
+from typing import Annotated
+from urllib.parse import quote
+
+from fastapi import Depends, Request
+
+from service.auth import LOCAL_TENANT, tenant_for
+from service.deps import ServiceState, State
+
+COOKIE_NAME = "truck_atc_key"
+
+
+class LoginRequired(Exception):
+    """The page needs a valid API key; the handler redirects to /login and back."""
+
+    def __init__(self, next_path: str, reason: str | None = None) -> None:
+        super().__init__(reason or "log in with an API key")
+        self.next_path, self.reason = next_path, reason
+
+
+def cookie_key(request: Request) -> str | None:
+    return request.cookies.get(COOKIE_NAME) or None
+
+
+def tenant_of_request(state: ServiceState, request: Request) -> str | None:
+    """The tenant the cookie's key names; `local` when the service has no keys; None when not logged in."""
+    if not state.key_hashes:
+        return LOCAL_TENANT
+    key = cookie_key(request)
+    return tenant_for(state.key_hashes, f"Bearer {key}") if key else None
+
+
+async def dashboard_tenant(request: Request, state: State) -> str:
+    """Dependency: the viewer's tenant, or a redirect to /login that comes back to this page."""
+    tenant = tenant_of_request(state, request)
+    if tenant is None:
+        reason = "that API key is no longer valid" if cookie_key(request) else None
+        raise LoginRequired(request.url.path + (f"?{request.url.query}" if request.url.query else ""), reason)
+    return tenant
+
+
+Viewer = Annotated[str, Depends(dashboard_tenant)]
+
+
+def login_url(next_path: str) -> str:
+    return "/login?next=" + quote(next_path, safe="/")
+
+
+def safe_next(next_path: str | None) -> str:
+    """Only a path on this site: an absolute URL or `//host` would make /login an open redirect."""
+    if not next_path or not next_path.startswith("/") or next_path.startswith("//") or "\\" in next_path:
+        return "/"
+    return next_path
+
+
+class CsrfTokens:
+    """Issue and check the forms' CSRF tokens (one secret per app; a restart asks to submit again)."""
+
+    def __init__(self, secret: bytes | None = None) -> None:
+        self._secret = secret or secrets.token_bytes(32)
+
+    def issue(self, tenant: str, request: Request) -> str:
+        cookie = cookie_key(request) or ""
+        message = f"{tenant}\0{hashlib.sha256(cookie.encode()).hexdigest()}".encode()
+        return hmac.new(self._secret, message, hashlib.sha256).hexdigest()
+
+    def valid(self, tenant: str, request: Request, token: str | None) -> bool:
+        return bool(token) and hmac.compare_digest(self.issue(tenant, request), token or "")

@@ -1,0 +1,99 @@
+"""Sweep pages: the list of sweeps and one sweep's grid, as a table and as a heat map of a chosen metric."""
+
+# No `from __future__ import annotations`: FastAPI reads the route annotations at run time.
+
+from typing import Annotated, Any
+
+from fastapi import APIRouter, Query, Request
+from fastapi.responses import HTMLResponse, Response
+
+from service import store
+from service.dashboard import charts, views
+from service.dashboard.render import PageError, Pages, svg
+from service.dashboard.session import Viewer
+from service.deps import State
+from service.routes.common import decode_page_token, encode_page_token
+from service.routes.sweeps import sweep_out
+from service.schemas import FINISHED_STATES
+
+PAGE_SIZE = 25
+PREFERRED_METRICS = ("fuel_economy_mpg", "absorbed_power_w", "speed_degradation_pct", "inconsistency")
+
+
+def sweep_rows(sweep: Any, jobs: list[Any], results: dict[str, Any]) -> list[dict[str, Any]]:
+    """One row per job, finished or not: its grid values, state, and its result summary once succeeded."""
+    keys = list(sweep.request.get("grid", {}))
+    rows = []
+    for job in jobs:
+        row: dict[str, Any] = {"job_id": job.id, **{k: job.spec.get(k) for k in keys},
+                               "state": str(job.state)}
+        if job.id in results:
+            row.update(results[job.id].summary)
+        if job.error:
+            row["error"] = job.error
+        rows.append(row)
+    return rows
+
+
+def sweeps_pages(pages: Pages) -> APIRouter:
+    router = APIRouter(include_in_schema=False)
+
+    @router.get("/sweeps", response_class=HTMLResponse)
+    def sweep_list(request: Request, state: State, viewer: Viewer,
+                   page_token: Annotated[str | None, Query(max_length=400)] = None) -> Response:
+        try:
+            after = decode_page_token(page_token)
+        except Exception as exc:  # the API's ProblemError; here an HTML page
+            raise PageError(400, "page_token: not a token this dashboard gave") from exc
+        rows = store.list_sweeps(state.db, viewer, after=after, limit=PAGE_SIZE + 1)
+        next_token = (encode_page_token(rows[PAGE_SIZE - 1].created_at, rows[PAGE_SIZE - 1].id)
+                      if len(rows) > PAGE_SIZE else None)
+        sweeps = []
+        for row in rows[:PAGE_SIZE]:
+            found = store.get_sweep(state.db, viewer, row.id)
+            if found is not None:
+                sweeps.append((sweep_out(*found), list(found[0].request.get("grid", {}))))
+        context = {"sweeps": sweeps, "next_token": next_token}
+        return pages.render(request, "sweeps.html", context, tenant=viewer)
+
+    @router.get("/sweeps/{sweep_id}", response_class=HTMLResponse)
+    def sweep_detail(
+        request: Request, state: State, viewer: Viewer, sweep_id: str,
+        metric: Annotated[str | None, Query(max_length=100)] = None,
+        x: Annotated[str | None, Query(max_length=100)] = None,
+        y: Annotated[str | None, Query(max_length=100)] = None,
+    ) -> Response:
+        found = store.get_sweep(state.db, viewer, sweep_id)
+        if found is None:
+            raise PageError(404, f"There is no sweep {sweep_id}.")
+        sweep, jobs, results = found
+        grid: dict[str, list[Any]] = sweep.request.get("grid", {})
+        fields = list(grid)
+        rows = sweep_rows(sweep, jobs, results)
+        metrics = views.numeric_columns(rows, exclude=fields)
+        default_metric = next((m for m in PREFERRED_METRICS if m in metrics), metrics[0] if metrics else None)
+        metric = metric or default_metric
+        x = x or fields[0]
+        y = y if y is not None else (next((f for f in fields if f != x), "") if len(fields) > 1 else "")
+        for name, value, allowed in (("x", x, fields), ("y", y, ["", *fields])):
+            if value not in allowed:
+                raise PageError(400, f"{name}: must be one of the sweep's fields {fields}, got {value!r}")
+        if y == x:
+            raise PageError(400, "y: must differ from x")
+        if metric is not None and metric not in metrics:
+            raise PageError(400, f"metric: must be one of {metrics}, got {metric!r}")
+        heatmap = None
+        if metric is not None:
+            cells = views.heat_grid(rows, grid, x, y or None, metric)
+            heatmap = svg(charts.heatmap_svg(
+                cells.x_labels, cells.y_labels if y else [""], cells.z, title=f"{metric} over the sweep",
+                x_label=x, y_label=y or "", value_label=metric))
+        extra = {k: None for r in rows for k in r if k not in {*fields, "job_id", "state", "error"}}
+        columns = [*fields, "state", *extra]
+        running = any(j.state not in FINISHED_STATES for j in jobs)
+        context = {"sweep": sweep_out(sweep, jobs, results), "rows": rows, "columns": columns,
+                   "fields": fields, "metrics": metrics, "metric": metric, "x": x, "y": y,
+                   "heatmap": heatmap, "running": running}
+        return pages.render(request, "sweep.html", context, tenant=viewer)
+
+    return router
