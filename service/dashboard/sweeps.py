@@ -87,7 +87,7 @@ def sweeps_pages(pages: Pages) -> APIRouter:
             cells = views.heat_grid(rows, grid, x, y or None, metric)
             heatmap = svg(charts.heatmap_svg(
                 cells.x_labels, cells.y_labels if y else [""], cells.z, title=f"{metric} over the sweep",
-                x_label=x, y_label=y or "", value_label=metric))
+                x_label=x, y_label=y or "", value_label=metric, chart_id="sweep-heatmap"))
         extra = {k: None for r in rows for k in r if k not in {*fields, "job_id", "state", "error"}}
         columns = [*fields, "state", *extra]
         running = any(j.state not in FINISHED_STATES for j in jobs)

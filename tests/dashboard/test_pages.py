@@ -1,0 +1,246 @@
+"""The dashboard's pages over HTTP (no browser): who sees what, forms that change nothing on bad input or a
+forged post, the API's messages, nothing fetched from outside the service, and the API schema untouched."""
+
+from __future__ import annotations
+
+import html
+import re
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from fastapi.testclient import TestClient
+
+from service.app import create_app
+from tests.service.conftest import make_settings
+
+ALICE, BOB = "alice-key-0123456789abcdef", "bob-key-0123456789abcdef"
+KINDS = ("service.kinds.truck:KIND", "tests.service.jobkinds:KIND")
+
+
+@pytest.fixture
+def client(tmp_path: Path) -> Iterator[TestClient]:
+    """Keys for two tenants, runner off: submitted jobs stay queued, so what a page shows is fixed."""
+    settings = make_settings(tmp_path, runner_enabled=False, job_kinds=KINDS, default_kind="truck",
+                             api_keys=f"alice:{ALICE},bob:{BOB}")
+    with TestClient(create_app(settings)) as c:
+        yield c
+
+
+@pytest.fixture
+def open_client(tmp_path: Path) -> Iterator[TestClient]:
+    settings = make_settings(tmp_path, runner_enabled=False, job_kinds=KINDS, default_kind="truck")
+    with TestClient(create_app(settings)) as c:
+        yield c
+
+
+def login(client: TestClient, key: str) -> None:
+    r = client.post("/login", data={"api_key": key, "next": "/"}, follow_redirects=False)
+    assert r.status_code == 303, r.text
+
+
+def form_tokens(html: str) -> dict[str, str]:
+    names = ("csrf_token", "nonce")
+    return {name: re.search(rf'name="{name}" value="([^"]*)"', html).group(1) for name in names}
+
+
+def submit(client: TestClient, **values: str):
+    tokens = form_tokens(client.get("/jobs/new").text)
+    return client.post("/jobs/new", data={**tokens, **values}, follow_redirects=False)
+
+
+def test_pages_redirect_to_login_and_back(client: TestClient) -> None:
+    for path in ("/", "/jobs/new", "/sweeps", "/jobs/abc", "/jobs/abc/plots/x.png"):
+        r = client.get(path, follow_redirects=False)
+        assert r.status_code == 303 and r.headers["location"].startswith("/login?next="), path
+    r = client.post("/login", data={"api_key": ALICE, "next": "/sweeps"}, follow_redirects=False)
+    assert r.headers["location"] == "/sweeps"
+    cookie = r.headers["set-cookie"].lower()
+    assert "httponly" in cookie and "samesite=strict" in cookie and "expires" not in cookie
+
+
+@pytest.mark.parametrize("target", ["https://evil.example/", "//evil.example/x", "/\\evil.example", "jobs"])
+def test_login_never_redirects_off_site(client: TestClient, target: str) -> None:
+    r = client.post("/login", data={"api_key": ALICE, "next": target}, follow_redirects=False)
+    assert r.headers["location"] == "/"
+
+
+def test_a_wrong_key_is_refused_and_sets_no_cookie(client: TestClient) -> None:
+    r = client.post("/login", data={"api_key": "wrong-key-0123456789", "next": "/"}, follow_redirects=False)
+    assert r.status_code == 401 and "api_key: this is not a valid API key" in r.text
+    assert "set-cookie" not in r.headers
+
+
+def test_a_tenant_sees_only_its_own_jobs(client: TestClient) -> None:
+    job = client.post("/v1/jobs", json={"battery": "li", "budget": "quick"},
+                      headers={"Authorization": f"Bearer {ALICE}"}).json()
+    login(client, BOB)
+    assert job["id"] not in client.get("/").text
+    assert client.get(f"/jobs/{job['id']}").status_code == 404
+    assert client.get(f"/jobs/{job['id']}/events").status_code == 404
+    login(client, ALICE)
+    page = client.get("/")
+    assert job["id"] in page.text and "li" in page.text
+    assert client.get(f"/jobs/{job['id']}").status_code == 200
+
+
+def test_submit_creates_the_same_job_the_api_would(client: TestClient) -> None:
+    login(client, ALICE)
+    r = submit(client, battery="nimh", schedule="paper_2150s", budget="quick", strategy="al-admm", seed="7",
+               **{"targets.fuel_economy_mpg": "3.5", "targets.absorbed_power_w": "0.45",
+                  "targets.speed_degradation_pct": "18"})
+    assert r.status_code == 303
+    job_id = r.headers["location"].rsplit("/", 1)[-1]
+    spec = client.get(f"/v1/jobs/{job_id}", headers={"Authorization": f"Bearer {ALICE}"}).json()["spec"]
+    api = client.post("/v1/jobs", headers={"Authorization": f"Bearer {ALICE}"}, json={
+        "battery": "nimh", "budget": "quick", "strategy": "al-admm", "seed": 7,
+        "targets": {"fuel_economy_mpg": 3.5, "absorbed_power_w": 0.45, "speed_degradation_pct": 18.0}})
+    assert spec == api.json()["spec"]
+
+
+def test_a_double_submitted_form_makes_one_job(client: TestClient) -> None:
+    login(client, ALICE)
+    tokens = form_tokens(client.get("/jobs/new").text)
+    values = {**tokens, "battery": "pb", "budget": "quick", "seed": "1"}
+    first = client.post("/jobs/new", data=values, follow_redirects=False).headers["location"]
+    again = client.post("/jobs/new", data=values, follow_redirects=False).headers["location"]
+    other = client.post("/jobs/new", data={**values, "seed": "2"}, follow_redirects=False).headers["location"]
+    assert first == again != other
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "api_value"),
+    [
+        ("seed", "-1", -1),
+        ("seed", "1.5", "1.5"),
+        ("targets.fuel_economy_mpg", "0", 0.0),
+        ("targets.absorbed_power_w", "nan", float("nan")),
+        ("targets.speed_degradation_pct", "much", "much"),
+        ("battery", "lead", "lead"),
+        ("schedule", "nowhere", "nowhere"),
+    ],
+)
+def test_a_bad_value_gets_the_apis_message_and_changes_nothing(
+    client: TestClient, field: str, value: str, api_value
+) -> None:
+    login(client, ALICE)
+    before = client.get("/v1/jobs", headers={"Authorization": f"Bearer {ALICE}"}).json()["items"]
+    r = submit(client, **{"battery": "pb", field: value})
+    assert r.status_code == 422
+    body: dict = {"battery": "pb"}
+    *parents, leaf = field.split(".")
+    node = body
+    for p in parents:
+        node = node.setdefault(p, {})
+    node[leaf] = api_value
+    api = client.post("/v1/jobs", content=_json(body), headers={"Authorization": f"Bearer {ALICE}",
+                                                                "Content-Type": "application/json"})
+    assert api.status_code == 422
+    expected = next(e for e in api.json()["errors"] if e["field"] == f"body.{field}")
+    input_id = "f-" + field.replace(".", "-").replace("_", "-")
+    shown = html.unescape(re.search(rf'id="{input_id}-error">([^<]*)<', r.text).group(1))
+    assert shown == f"{field}: {expected['message']} ({expected['rule']})"
+    if field not in {"battery", "schedule"}:  # a text input keeps what was typed
+        assert f'value="{value}"' in r.text
+    after = client.get("/v1/jobs", headers={"Authorization": f"Bearer {ALICE}"}).json()["items"]
+    assert after == before
+
+
+def _json(body: dict) -> str:
+    import json
+
+    return json.dumps(body)  # NaN written as the bare token NaN, as a careless client would
+
+
+def test_a_budget_above_the_service_limit_is_refused_at_the_form(tmp_path: Path) -> None:
+    settings = make_settings(tmp_path, runner_enabled=False, job_kinds=KINDS, default_kind="truck",
+                             max_job_budget=1000)
+    with TestClient(create_app(settings)) as c:
+        r = submit(c, battery="pb", budget="paper")
+        assert r.status_code == 422
+        assert "max_job_budget = 1000" in r.text and "vehicle_direct_evaluations = 4000" in r.text
+        assert c.get("/v1/jobs").json()["items"] == []
+
+
+def test_forms_refuse_a_missing_or_forged_csrf_token(client: TestClient) -> None:
+    login(client, ALICE)
+    tokens = form_tokens(client.get("/jobs/new").text)
+    for token in ("", "0" * 64, tokens["csrf_token"][:-1] + "x"):
+        r = client.post("/jobs/new", data={"csrf_token": token, "nonce": "n", "battery": "pb"})
+        assert r.status_code == 403
+    # a token is bound to the tenant: bob cannot replay alice's
+    login(client, BOB)
+    r = client.post("/jobs/new", data={"csrf_token": tokens["csrf_token"], "nonce": "n", "battery": "pb"})
+    assert r.status_code == 403
+    assert client.get("/v1/jobs", headers={"Authorization": f"Bearer {ALICE}"}).json()["items"] == []
+
+
+def test_cancel_and_delete_from_the_job_page(client: TestClient) -> None:
+    login(client, ALICE)
+    job_id = submit(client, battery="pb", budget="quick").headers["location"].rsplit("/", 1)[-1]
+    page = client.get(f"/jobs/{job_id}").text
+    assert 'id="cancel-job"' in page and "data-job-live" in page
+    token = form_tokens(client.get("/jobs/new").text)["csrf_token"]
+    assert client.post(f"/jobs/{job_id}/cancel", data={"csrf_token": token}).status_code == 200
+    page = client.get(f"/jobs/{job_id}").text
+    assert 'data-state="cancelled"' in page and 'id="delete-job"' in page and "data-job-live" not in page
+    r = client.post(f"/jobs/{job_id}/delete", data={"csrf_token": token}, follow_redirects=False)
+    assert r.status_code == 303
+    assert client.get(f"/jobs/{job_id}").status_code == 404
+
+
+def test_unknown_and_unfinished_things_get_html_error_pages(client: TestClient) -> None:
+    login(client, ALICE)
+    job_id = submit(client, battery="pb", budget="quick").headers["location"].rsplit("/", 1)[-1]
+    for path, status, words in [
+        ("/jobs/nope", 404, "no job nope"),
+        ("/sweeps/nope", 404, "no sweep nope"),
+        (f"/jobs/{job_id}/result", 409, "queued"),
+        ("/?state=done", 400, "state: must be one of"),
+        ("/?page_token=zzz", 400, "page_token"),
+    ]:
+        r = client.get(path)
+        assert r.status_code == status and r.headers["content-type"].startswith("text/html"), path
+        assert words in r.text, path
+
+
+def test_without_keys_no_login_is_asked(open_client: TestClient) -> None:
+    assert open_client.get("/login", follow_redirects=False).status_code == 303
+    page = open_client.get("/")
+    assert page.status_code == 200 and "Log out" not in page.text
+
+
+def test_every_asset_ships_with_the_service(open_client: TestClient) -> None:
+    """No CDN: every script, stylesheet and image a page refers to is on this server and loads."""
+    open_client.post("/v1/jobs", json={"battery": "pb"})
+    pages = ["/", "/jobs/new", "/sweeps"]
+    seen = set()
+    for path in pages:
+        html = open_client.get(path).text
+        for ref in re.findall(r'(?:src|href)="([^"]+)"', html):
+            assert not re.match(r"^(https?:)?//", ref), f"{path} refers to an outside asset {ref}"
+            if ref.startswith("/static/"):
+                seen.add(ref)
+    assert {"/static/dashboard.css", "/static/dashboard.js"} <= seen
+    for ref in seen:
+        assert open_client.get(ref).status_code == 200
+
+
+def test_every_form_field_has_a_label(open_client: TestClient) -> None:
+    html = open_client.get("/jobs/new").text
+    ids = re.findall(r'<(?:input|select) id="([^"]+)"', html)
+    assert len(ids) == 8
+    for input_id in ids:
+        assert f'<label for="{input_id}">' in html
+
+
+def test_the_api_schema_is_unchanged_by_the_dashboard(open_client: TestClient) -> None:
+    paths = open_client.get("/openapi.json").json()["paths"]
+    assert all(p.startswith("/v1/") or p in {"/healthz", "/readyz", "/metrics"} for p in paths), sorted(paths)
+
+
+def test_the_api_still_takes_only_json(open_client: TestClient) -> None:
+    r = open_client.post("/v1/jobs", data={"battery": "pb"})
+    assert r.status_code == 415
+    r = open_client.post("/jobs/new", content=b"battery=pb", headers={"Content-Type": "text/plain"})
+    assert r.status_code == 415
