@@ -226,6 +226,15 @@ def test_every_asset_ships_with_the_service(open_client: TestClient) -> None:
         assert open_client.get(ref).status_code == 200
 
 
+def test_every_layout_link_opens_a_page_needing_nothing_from_outside(open_client: TestClient) -> None:
+    html = open_client.get("/").text
+    nav = re.search(r'<nav aria-label="Main">(.*?)</nav>', html, re.S).group(1)
+    for ref in re.findall(r'href="([^"]+)"', nav):
+        page = open_client.get(ref)
+        assert page.status_code == 200, ref
+        assert not re.search(r'(?:src|href)="(?:https?:)?//', page.text), f"{ref} loads an outside asset"
+
+
 def test_every_form_field_has_a_label(open_client: TestClient) -> None:
     html = open_client.get("/jobs/new").text
     ids = re.findall(r'<(?:input|select) id="([^"]+)"', html)
