@@ -15,7 +15,17 @@ from xml.sax.saxutils import escape, quoteattr
 
 import numpy as np
 
-__all__ = ["OKABE_ITO", "Series", "heatmap_svg", "line_chart_svg", "linear_ticks", "log_ticks", "viridis"]
+__all__ = [
+    "OKABE_ITO",
+    "BarSeries",
+    "Series",
+    "grouped_bar_svg",
+    "heatmap_svg",
+    "line_chart_svg",
+    "linear_ticks",
+    "log_ticks",
+    "viridis",
+]
 
 # Okabe & Ito (2008) colour-blind-safe palette, yellow and black last (weakest / heaviest on white).
 OKABE_ITO = ("#0072B2", "#D55E00", "#009E73", "#E69F00", "#56B4E9", "#CC79A7", "#F0E442", "#000000")
@@ -49,6 +59,16 @@ class Series:
             raise ValueError(f"series {self.name!r}: {len(self.x)} x values but {len(self.y)} y values")
 
 
+@dataclass(frozen=True)
+class BarSeries:
+    """One bar per group of a grouped bar chart; a None / non-finite value draws no bar but an "n/a"
+    mark. `color` defaults to the next Okabe-Ito colour."""
+
+    name: str
+    values: Sequence[float | None]
+    color: str | None = None
+
+
 def viridis(t: float) -> str:
     """The viridis colour at `t` (clipped to [0, 1]; NaN gives the middle) as '#rrggbb'."""
     t = 0.5 if math.isnan(t) else min(max(float(t), 0.0), 1.0)
@@ -75,6 +95,11 @@ def _attr(text: object) -> str:
 def _f(v: float) -> str:
     """A coordinate, short."""
     return f"{v:.2f}".rstrip("0").rstrip(".")
+
+
+def _fine(v: float) -> str:
+    """A bar coordinate, precise enough (1e-6 px) that bar heights keep the ratios of their values."""
+    return f"{v:.6f}".rstrip("0").rstrip(".")
 
 
 def _num(v: float) -> str:
@@ -413,4 +438,168 @@ def heatmap_svg(
             f"{_esc(value_label)}</text>",
             "</g>",
         ]
+    return "\n".join([*parts, "</svg>"])
+
+
+# ---------------------------------------------------------------------------------------------------------
+# grouped bar chart
+
+
+def grouped_bar_svg(
+    groups: Sequence[str],
+    series: Sequence[BarSeries],
+    *,
+    title: str,
+    y_label: str,
+    reference: float | None = None,
+    reference_label: str = "",
+    width: int = 640,
+    height: int = 300,
+    chart_id: str | None = None,
+) -> str:
+    """A grouped bar chart as SVG: one group per entry of `groups`, in it one bar per series
+    (`series[k].values[i]` for `groups[i]`), growing from 0 up (or down, for a negative value).
+    Non-zero bars are at least 1 px high; a zero value is a zero-height bar; None / non-finite values
+    are an "n/a" mark. `reference` (e.g. a target of 1.0) is a dashed line labelled `reference_label`
+    (default: its value). The y axis spans 0, the values and the reference. `height` grows if the group
+    labels leave no room for the plot. `chart_id` (default: from the title) prefixes the ids.
+    """
+    cid = _chart_id(chart_id, title)
+    ng = len(groups)
+    for s in series:
+        if len(s.values) != ng:
+            raise ValueError(f"series {s.name!r}: {len(s.values)} values but {ng} groups")
+    vals = [[_finite(v) for v in s.values] for s in series]
+    finite = [v for row in vals for v in row if v is not None]
+    if ng == 0 or not finite:
+        return _no_data(cid, title, width, height)
+    ref = _finite(reference)
+    colors = [s.color or OKABE_ITO[k % len(OKABE_ITO)] for k, s in enumerate(series)]
+
+    lo = min(0.0, *finite, *([ref] if ref is not None else []))
+    hi = max(0.0, *finite, *([ref] if ref is not None else []))
+    yt = linear_ticks(lo, hi if hi > lo else 1.0)
+    ylabels = [_tick_label(v, False) for v in yt]
+    gl = [_label(g) for g in groups]
+
+    # layout: title row, legend rows (more than one series), plot, group labels (rotated when too long)
+    ml = 30 + _CHAR_W * max(len(t) for t in ylabels)
+    mr = 16.0
+    gw = (width - ml - mr) / ng
+    longest = _CHAR_W * max(len(t) for t in gl)
+    rotate = longest > gw - 4
+    if rotate and (need := 0.72 * longest - gw / 2 + 4) > ml:
+        ml, gw = need, (width - need - mr) / ng  # room for the first rotated label
+    mb = (14 + 0.72 * longest) if rotate else 24.0
+    legend: list[tuple[float, float, str, str]] = []
+    if len(series) > 1:
+        lx, ly = ml, 38.0
+        for s, color in zip(series, colors, strict=True):
+            w = 30 + _CHAR_W * len(s.name)
+            if lx + w > width - mr and lx > ml:
+                lx, ly = ml, ly + 16
+            legend.append((lx, ly, color, s.name))
+            lx += w
+    mt = (legend[-1][1] + 14) if legend else 32.0
+    ph = max(height - mt - mb, 40.0)
+    height = max(height, math.ceil(mt + ph + mb))
+    pw = gw * ng
+    scale = ph / (yt[-1] - yt[0])  # px per unit
+
+    def py(v: float) -> float:
+        return mt + ph - (v - yt[0]) * scale
+
+    y0 = py(0.0)
+    bw = 0.8 * gw / max(len(series), 1)  # 10 % of the group width free on either side
+
+    n_missing = sum(v is None for row in vals for v in row)
+    desc = (
+        f"Grouped bar chart of {y_label}: {ng} groups ({', '.join(gl)}), "
+        f"{len(series)} series ({', '.join(s.name for s in series)}); "
+        f"{len(finite)} bars from {_num(min(finite))} to {_num(max(finite))}"
+        + (f", {n_missing} n/a." if n_missing else ".")
+    )
+    if ref is not None:
+        named = f" ({reference_label})" if reference_label else ""
+        desc += f" Dashed reference line at {_num(ref)}{named}."
+    parts = _open(cid, title, desc, width, height)
+
+    grid, labels = ['<g class="grid" stroke="#e6e6e6">'], ['<g class="y-ticks" text-anchor="end">']
+    for v, text in zip(yt, ylabels, strict=True):
+        y = py(v)
+        grid.append(f'<line x1="{_f(ml)}" y1="{_f(y)}" x2="{_f(ml + pw)}" y2="{_f(y)}"/>')
+        labels.append(f'<text x="{_f(ml - 5)}" y="{_f(y + 4)}">{_esc(text)}</text>')
+    parts += [*grid, "</g>", *labels, "</g>"]
+    parts.append(
+        f'<rect class="frame" x="{_f(ml)}" y="{_f(mt)}" width="{_f(pw)}" height="{_f(ph)}" '
+        'fill="none" stroke="#999999"/>'
+    )
+    parts.append(
+        f'<text class="y-label" transform="translate(12 {_f(mt + ph / 2)}) rotate(-90)" '
+        f'text-anchor="middle">{_esc(y_label)}</text>'
+    )
+
+    parts.append('<g class="x-ticks">')
+    for i, text in enumerate(gl):
+        x, y = ml + (i + 0.5) * gw, mt + ph + 15
+        if rotate:
+            parts.append(
+                f'<text transform="translate({_f(x)} {_f(y - 4)}) rotate(-45)" '
+                f'text-anchor="end">{_esc(text)}</text>'
+            )
+        else:
+            parts.append(f'<text x="{_f(x)}" y="{_f(y)}" text-anchor="middle">{_esc(text)}</text>')
+    parts.append("</g>")
+
+    na_below = y0 - mt < 20  # no room above the zero line (all values <= 0): "n/a" goes under it
+    parts.append('<g class="bars">')
+    for k, (s, color) in enumerate(zip(series, colors, strict=True)):
+        for i, v in enumerate(vals[k]):
+            x = ml + i * gw + 0.1 * gw + k * bw
+            tip = f"{s.name} — {gl[i]}: {'n/a' if v is None else _num(v)}"
+            if v is None:
+                cx, ty = x + bw / 2, (y0 + 11 if na_below else y0 - 3)
+                if bw >= 17:
+                    place = f'x="{_f(cx)}" y="{_f(ty)}" text-anchor="middle"'
+                else:  # too narrow: read upwards (downwards under the zero line) along the bar slot
+                    anchor = "end" if na_below else "start"
+                    place = f'transform="translate({_f(cx + 3)} {_f(ty)}) rotate(-90)" text-anchor="{anchor}"'
+                parts.append(
+                    f'<g class="na"><title>{_esc(tip)}</title>'
+                    f'<text {place} font-size="9" fill="#666666">n/a</text></g>'
+                )
+                continue
+            h = abs(v) * scale
+            if v != 0 and h < 1.0:
+                h = 1.0  # a tiny value (0.0065 next to 1.4) stays visible
+            top = y0 - h if v > 0 else y0
+            parts.append(
+                f'<g class="bar" data-series={_attr(s.name)}><title>{_esc(tip)}</title>'
+                f'<rect x="{_f(x)}" y="{_fine(top)}" width="{_f(bw)}" height="{_fine(h)}" '
+                f"fill={_attr(color)}/></g>"
+            )
+    parts.append("</g>")
+    parts.append(
+        f'<line class="zero" x1="{_f(ml)}" y1="{_fine(y0)}" x2="{_f(ml + pw)}" y2="{_fine(y0)}" '
+        'stroke="#333333"/>'
+    )
+
+    if ref is not None:
+        yr = py(ref)
+        parts += [
+            '<g class="reference">',
+            f'<line x1="{_f(ml)}" y1="{_fine(yr)}" x2="{_f(ml + pw)}" y2="{_fine(yr)}" stroke="#000000" '
+            'stroke-width="1.5" stroke-dasharray="6 4"/>',
+            f'<text x="{_f(ml + pw - 4)}" y="{_f(yr - 4 if yr - mt > 14 else yr + 12)}" text-anchor="end" '
+            f'paint-order="stroke" stroke="#ffffff" stroke-width="3">'
+            f"{_esc(reference_label or _num(ref))}</text>",
+            "</g>",
+        ]
+
+    if legend:
+        parts.append('<g class="legend">')
+        for lx, ly, color, name in legend:
+            parts.append(f'<rect x="{_f(lx)}" y="{_f(ly - 9)}" width="10" height="10" fill={_attr(color)}/>')
+            parts.append(f'<text x="{_f(lx + 15)}" y="{_f(ly)}">{_esc(name)}</text>')
+        parts.append("</g>")
     return "\n".join([*parts, "</svg>"])

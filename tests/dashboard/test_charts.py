@@ -1,5 +1,6 @@
 """The dashboard's server-side SVG charts: well-formed, accessible, escaped XML; ticks; point positions;
-dropped points; empty data; heat-map colours, missing cells, 1-D sweeps; viridis against matplotlib."""
+dropped points; empty data; heat-map colours, missing cells, 1-D sweeps; viridis against matplotlib;
+grouped bars: heights proportional to values, the 1 px minimum, negative bars, the reference line, n/a."""
 
 from __future__ import annotations
 
@@ -13,9 +14,11 @@ import pytest
 
 from service.dashboard.charts import (
     OKABE_ITO,
+    BarSeries,
     Series,
     _luminance,
     _text_color,
+    grouped_bar_svg,
     heatmap_svg,
     line_chart_svg,
     linear_ticks,
@@ -323,6 +326,251 @@ def test_many_long_column_labels_are_rotated_and_still_parse() -> None:
     labels = [f"design variable {i}" for i in range(20)]
     root = heat([list(range(20))], x=labels, y=[""])
     assert all("rotate(-45)" in t.get("transform", "") for t in group(root, "x-ticks")[0].iter(f"{NS}text"))
+
+
+# ---------------------------------------------------------------------------------------------------------
+# grouped bar chart
+
+FIG19 = ["payload", "gradeability", "startability", "top speed"]
+
+
+def bar_chart(*series: BarSeries, groups=FIG19, **kw) -> ET.Element:
+    kw = {"title": "Attributes / targets", "y_label": "attribute / target", **kw}
+    return parse(grouped_bar_svg(list(groups), list(series), **kw))
+
+
+def bars(root: ET.Element) -> list[tuple[str, float, float, float, str]]:
+    """(tooltip, x, top, height, fill) per bar, series by series."""
+    out = []
+    for g in group(root, "bar"):
+        (rect,) = g.iter(f"{NS}rect")
+        tip = g.find(f"{NS}title").text
+        out.append(
+            (tip, float(rect.get("x")), float(rect.get("y")), float(rect.get("height")), rect.get("fill"))
+        )
+    return out
+
+
+def zero_y(root: ET.Element) -> float:
+    return float(next(ln for ln in root.iter(f"{NS}line") if ln.get("class") == "zero").get("y1"))
+
+
+def y_ticks(root: ET.Element) -> dict[float, float]:
+    """Tick value -> pixel y (the label sits 4 px below its grid line)."""
+    return {float(t.text): float(t.get("y")) - 4 for t in group(root, "y-ticks")[0].iter(f"{NS}text")}
+
+
+def test_bar_chart_is_accessible_and_desc_summarises_groups_series_and_reference() -> None:
+    root = bar_chart(
+        BarSeries("job 12", [0.9, 1.4, 0.7, 1.1]),
+        BarSeries("job 13", [1.2, None, 0.8, 1.0]),
+        reference=1.0,
+        reference_label="target",
+        chart_id="fig19",
+    )
+    assert root.get("role") == "img" and root.get("viewBox") == "0 0 640 300"
+    assert root.get("aria-labelledby") == "fig19-title fig19-desc"
+    assert root.find(f"{NS}title").get("id") == "fig19-title" and root.find(f"{NS}title").text
+    desc = root.find(f"{NS}desc")
+    assert desc.get("id") == "fig19-desc"
+    assert "4 groups (payload, gradeability, startability, top speed)" in desc.text
+    assert "2 series (job 12, job 13)" in desc.text and "7 bars from 0.7 to 1.4, 1 n/a" in desc.text
+    assert "reference line at 1 (target)" in desc.text
+
+
+def test_one_bar_per_finite_value_with_a_series_group_value_tooltip() -> None:
+    root = bar_chart(
+        BarSeries("job 12", [0.9, 1.4, math.nan, 1.1]),
+        BarSeries("job 13", [1.2, None, 0.8, math.inf]),
+    )
+    got = bars(root)
+    assert len(got) == 5 == len(list(group(root, "bars")[0].iter(f"{NS}rect")))
+    assert [b[0] for b in got] == [
+        "job 12 — payload: 0.9",
+        "job 12 — gradeability: 1.4",
+        "job 12 — top speed: 1.1",
+        "job 13 — payload: 1.2",
+        "job 13 — startability: 0.8",
+    ]
+
+
+def test_bars_of_a_group_sit_side_by_side_in_group_order() -> None:
+    root = bar_chart(BarSeries("a", [1, 2, 3, 4]), BarSeries("b", [1, 2, 3, 4]), BarSeries("c", [1, 2, 3, 4]))
+    xs = [b[1] for b in bars(root)]
+    by_group = [xs[i::4] for i in range(4)]  # group i: series a, b, c
+    assert all(a < b < c for a, b, c in by_group)
+    assert all(g[-1] < h[0] for g, h in itertools.pairwise(by_group))
+    labels = group(root, "x-ticks")[0]
+    assert texts(labels) == FIG19
+    label_xs = [float(t.get("x")) for t in labels.iter(f"{NS}text")]
+    assert all(g[0] < lx < g[-1] for g, lx in zip(by_group, label_xs, strict=True))  # under the middle bar
+
+
+def test_bar_heights_are_proportional_to_values_except_the_1px_minimum() -> None:
+    values = [0.0065, 1.4, 0.73, 1.1, 0.05, 0.9, 1.25, 0.31]
+    root = bar_chart(BarSeries("a", values[:4]), BarSeries("b", values[4:]))
+    heights = [b[3] for b in bars(root)]
+    y0 = zero_y(root)
+    assert all(math.isclose(top + h, y0, abs_tol=1e-5) for _, _, top, h, _ in bars(root))  # all from 0
+    assert heights[0] == 1.0  # 0.0065 would be well under a pixel next to 1.4
+    ref_h, ref_v = heights[1], values[1]
+    assert 0.0065 / ref_v * ref_h < 1.0
+    for h, v in zip(heights[1:], values[1:], strict=True):
+        assert math.isclose(h / ref_h, v / ref_v, rel_tol=1e-6), (h, v)
+    ticks = y_ticks(root)  # and the scale agrees with the axis: 1.4 reaches 1.4 on it
+    (t0, p0), (t1, p1) = min(ticks.items()), max(ticks.items())
+    assert t0 == 0 and math.isclose(ref_h, ref_v * (p0 - p1) / (t1 - t0), rel_tol=1e-3)
+
+
+def test_y_axis_starts_at_zero_and_covers_the_largest_value_and_the_reference() -> None:
+    ticks = sorted(y_ticks(bar_chart(BarSeries("a", [0.4, 0.6, 0.5, 0.7]))))
+    assert ticks[0] == 0 and ticks[-1] >= 0.7
+    ticks = sorted(y_ticks(bar_chart(BarSeries("a", [0.4, 0.6, 0.5, 0.7]), reference=1.0)))
+    assert ticks[0] == 0 and ticks[-1] >= 1.0
+    step = ticks[1] - ticks[0]
+    mantissa = step / 10.0 ** math.floor(math.log10(step))
+    assert min(abs(mantissa - m) for m in (1, 2, 5, 10)) < 1e-6
+
+
+def test_zero_values_are_zero_height_bars() -> None:
+    root = bar_chart(BarSeries("a", [0.0, 1.0, 2.0, 3.0]))
+    assert bars(root)[0][3] == 0.0 and len(bars(root)) == 4
+
+
+@pytest.mark.parametrize(("reference", "below", "above"), [(1.0, 1.0, 1.0), (0.75, 0.5, 1.0)])
+def test_reference_is_a_dashed_line_at_its_value_between_the_ticks(
+    reference: float, below: float, above: float
+) -> None:
+    root = bar_chart(BarSeries("a", [0.9, 1.4, 0.73, 1.1]), reference=reference, reference_label="target")
+    ref = group(root, "reference")[0]
+    line = ref.find(f"{NS}line")
+    assert line.get("stroke-dasharray") and line.get("y1") == line.get("y2")
+    ticks = y_ticks(root)
+    assert {0.5, 1.0} <= set(ticks)  # 0, 0.5, 1, 1.5
+    frac = (reference - below) / (above - below) if above != below else 0.0
+    expected = ticks[below] + frac * (ticks[above] - ticks[below])
+    assert math.isclose(float(line.get("y1")), expected, abs_tol=0.02)
+    assert ticks[1.5] < float(line.get("y1")) < ticks[0.0]
+    assert texts(ref) == ["target"]
+
+
+def test_reference_without_a_label_is_labelled_with_its_value_and_none_draws_no_line() -> None:
+    assert texts(group(bar_chart(BarSeries("a", [1, 2, 3, 4]), reference=2.5), "reference")[0]) == ["2.5"]
+    assert not group(bar_chart(BarSeries("a", [1, 2, 3, 4])), "reference")
+    assert not group(bar_chart(BarSeries("a", [1, 2, 3, 4]), reference=math.nan), "reference")
+
+
+def test_a_reference_above_all_bars_extends_the_axis() -> None:
+    root = bar_chart(BarSeries("a", [0.2, 0.3, 0.1, 0.25]), reference=1.0)
+    line_y = float(group(root, "reference")[0].find(f"{NS}line").get("y1"))
+    assert math.isclose(line_y, y_ticks(root)[1.0], abs_tol=0.02)
+    assert all(top > line_y for _, _, top, _, _ in bars(root))
+
+
+def test_missing_values_draw_no_rect_but_an_na_mark() -> None:
+    root = bar_chart(BarSeries("a", [1.0, None, 2.0, 3.0]), BarSeries("b", [None, math.nan, 1.0, 2.0]))
+    assert len(bars(root)) == 5
+    na = group(root, "na")
+    assert len(na) == 3
+    assert all(g.find(f"{NS}rect") is None and texts(g) == ["n/a"] for g in na)
+    assert [g.find(f"{NS}title").text for g in na] == [
+        "a — gradeability: n/a",
+        "b — payload: n/a",
+        "b — gradeability: n/a",
+    ]
+
+
+def test_negative_values_are_bars_below_the_zero_line() -> None:
+    root = bar_chart(BarSeries("a", [1.0, -0.5, 2.0, -2.0]))
+    y0 = zero_y(root)
+    (_, _, t1, h1, _), (_, _, t2, h2, _), _, (_, _, t4, h4, _) = bars(root)
+    assert t1 + h1 == pytest.approx(y0) and t1 < y0  # up from 0
+    assert t2 == pytest.approx(y0) and t2 + h2 > y0  # down from 0
+    assert t4 == pytest.approx(y0) and math.isclose(h4 / h1, 2.0, rel_tol=1e-6)
+    ticks = y_ticks(root)
+    assert min(ticks) <= -2.0 and ticks[0.0] == pytest.approx(y0, abs=0.01)
+    frame = next(r for r in root.iter(f"{NS}rect") if r.get("class") == "frame")
+    assert t4 + h4 <= float(frame.get("y")) + float(frame.get("height")) + 1e-6
+
+
+def test_all_negative_values_put_zero_at_the_top() -> None:
+    root = bar_chart(BarSeries("a", [-1.0, -2.0, None, -0.5]))
+    y0 = zero_y(root)
+    assert all(top == pytest.approx(y0) for _, _, top, _, _ in bars(root))
+    assert max(y_ticks(root)) == 0.0
+
+
+def test_bar_legend_only_with_several_series_and_colours_default_to_okabe_ito() -> None:
+    one = bar_chart(BarSeries("job 12", [1, 2, 3, 4]))
+    assert not group(one, "legend")
+    three = bar_chart(
+        BarSeries("job 12", [1, 2, 3, 4]),
+        BarSeries("job 13", [1, 2, 3, 4]),
+        BarSeries("x", [1, 2, 3, 4], "#123456"),
+    )
+    legend = group(three, "legend")[0]
+    assert texts(legend) == ["job 12", "job 13", "x"]
+    assert [r.get("fill") for r in legend.iter(f"{NS}rect")] == [OKABE_ITO[0], OKABE_ITO[1], "#123456"]
+    fills = [b[4] for b in bars(three)]
+    assert fills == [OKABE_ITO[0]] * 4 + [OKABE_ITO[1]] * 4 + ["#123456"] * 4
+
+
+def test_bar_chart_escapes_hostile_names() -> None:
+    nasty = 'a < b & "c" > d \x01'
+    svg = grouped_bar_svg(
+        ["<g>", "x & y"],
+        [BarSeries("<script>alert(1)</script>", [1.0, None]), BarSeries('"quoted"', [2.0, 3.0])],
+        title=nasty,
+        y_label="y & <z>",
+        reference=1.0,
+        reference_label="</text><evil/>",
+        chart_id='"><bad',
+    )
+    root = parse(svg)
+    assert "<script" not in svg and "<evil" not in svg
+    assert root.find(f"{NS}title").text == 'a < b & "c" > d '
+    assert {"<g>", "x & y", "<script>alert(1)</script>", '"quoted"', "y & <z>", "</text><evil/>"} <= set(
+        texts(root)
+    )
+    assert bars(root)[0][0] == "<script>alert(1)</script> — <g>: 1"
+    assert [g.get("data-series") for g in group(root, "bar")][-1] == '"quoted"'
+    assert "</text><evil/>" in root.find(f"{NS}desc").text
+    assert re.fullmatch(r"[A-Za-z][A-Za-z0-9_-]*", root.find(f"{NS}title").get("id"))
+
+
+def test_series_with_a_different_number_of_values_than_groups_is_an_error_naming_it() -> None:
+    with pytest.raises(ValueError, match="series 'job 13': 3 values but 4 groups"):
+        grouped_bar_svg(
+            FIG19, [BarSeries("job 12", [1, 2, 3, 4]), BarSeries("job 13", [1, 2, 3])], title="t", y_label="y"
+        )
+
+
+@pytest.mark.parametrize(
+    ("groups", "series"),
+    [
+        ([], []),
+        ([], [BarSeries("a", [])]),
+        (["g"], []),
+        (["g", "h"], [BarSeries("a", [None, math.nan]), BarSeries("b", [math.inf, None])]),
+    ],
+)
+def test_no_groups_or_no_finite_values_give_no_data_yet(groups: list[str], series: list[BarSeries]) -> None:
+    root = parse(grouped_bar_svg(groups, series, title="t", y_label="y", reference=1.0))
+    assert "no data yet" in texts(root)
+    assert root.find(f"{NS}desc").text == "No data yet."
+    assert not group(root, "bar") and not group(root, "reference")
+
+
+def test_long_group_labels_are_rotated_and_everything_stays_in_the_picture() -> None:
+    labels = [f"vehicle attribute number {i}" for i in range(9)]
+    series = [BarSeries(f"job {k}", [(i + 1) * 0.2 * (k + 1) for i in range(9)]) for k in range(4)]
+    svg = grouped_bar_svg(labels, series, title="t", y_label="y", reference=1.0)
+    root = parse(svg)
+    ticks = list(group(root, "x-ticks")[0].iter(f"{NS}text"))
+    assert len(ticks) == 9 and all("rotate(-45)" in t.get("transform", "") for t in ticks)
+    _, _, _, height = (float(v) for v in root.get("viewBox").split())
+    assert all(0 <= top and top + h <= height for _, _, top, h, _ in bars(root))
+    assert all(h > 0 for _, _, _, h, _ in bars(root))
 
 
 # ---------------------------------------------------------------------------------------------------------
