@@ -24,6 +24,7 @@ STATIC_DIR = Path(__file__).parent / "static"
 
 def install(app: FastAPI, registry: KindRegistry) -> None:
     """Add the dashboard's routes, its static files at /static and its HTML error pages to `app`."""
+    from service.dashboard.compare import compare_pages
     from service.dashboard.jobs import jobs_pages
     from service.dashboard.login import login_pages
     from service.dashboard.sweeps import sweeps_pages
@@ -32,6 +33,7 @@ def install(app: FastAPI, registry: KindRegistry) -> None:
     app.include_router(login_pages(pages))
     app.include_router(jobs_pages(pages, registry))
     app.include_router(sweeps_pages(pages))
+    app.include_router(compare_pages(pages))
     app.mount("/static", StaticFiles(directory=STATIC_DIR), name="static")
 
     async def on_login_required(request: Request, exc: LoginRequired) -> RedirectResponse:

@@ -3,12 +3,14 @@
 # No `from __future__ import annotations`: FastAPI reads the route annotations at run time.
 
 from typing import Annotated, Any
+from urllib.parse import urlencode
 
 from fastapi import APIRouter, Query, Request
 from fastapi.responses import HTMLResponse, Response
 
 from service import store
 from service.dashboard import charts, views
+from service.dashboard.compare import MAX_COMPARED
 from service.dashboard.render import PageError, Pages, svg
 from service.dashboard.session import Viewer
 from service.deps import State
@@ -91,9 +93,11 @@ def sweeps_pages(pages: Pages) -> APIRouter:
         extra = {k: None for r in rows for k in r if k not in {*fields, "job_id", "state", "error"}}
         columns = [*fields, "state", *extra]
         running = any(j.state not in FINISHED_STATES for j in jobs)
+        comparable = [j.id for j in jobs if j.state == "succeeded" and j.kind == "truck"][:MAX_COMPARED]
+        compare_url = "/compare?" + urlencode([("job", i) for i in comparable]) if comparable else None
         context = {"sweep": sweep_out(sweep, jobs, results), "rows": rows, "columns": columns,
                    "fields": fields, "metrics": metrics, "metric": metric, "x": x, "y": y,
-                   "heatmap": heatmap, "running": running}
+                   "heatmap": heatmap, "running": running, "compare_url": compare_url}
         return pages.render(request, "sweep.html", context, tenant=viewer)
 
     return router

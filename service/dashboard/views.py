@@ -79,6 +79,7 @@ class JobRow:
     kind: str
     state: str
     active: bool
+    comparable: bool
     battery: str
     targets: str
     iteration: str
@@ -96,6 +97,7 @@ def job_row(job: Any, now: datetime | None = None) -> JobRow:
         kind=job.kind,
         state=str(job.state),
         active=job.state in ACTIVE_STATES or job.state == JobState.queued,
+        comparable=job.state == JobState.succeeded and job.kind == "truck",
         battery=str(job.spec.get("battery", "")),
         targets=targets_summary(job.spec),
         iteration=format_number(progress.get("iteration")),

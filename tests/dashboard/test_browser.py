@@ -49,6 +49,14 @@ def browser(server: DashboardServer) -> Iterator:
         driver.quit()
 
 
+@pytest.fixture(scope="module")
+def li_job(server: DashboardServer) -> str:
+    """A second quick truck job (Li battery) submitted through the API, to compare with the form's job."""
+    r = server.api.post("/v1/jobs", json={"battery": "li", "budget": "quick", "strategy": "al-admm"})
+    assert r.status_code == 202, r.text
+    return r.json()["id"]
+
+
 def wait(driver, condition, timeout: float = 30, message: str = ""):
     from selenium.webdriver.support.ui import WebDriverWait
 
@@ -103,7 +111,7 @@ def test_login_asks_for_a_key_and_refuses_a_wrong_one(server: DashboardServer, s
 
 
 def test_submit_a_quick_job_watch_it_succeed_and_open_its_result(
-    browser, server: DashboardServer, shots: Screenshots
+    browser, server: DashboardServer, shots: Screenshots, li_job: str
 ) -> None:
     from selenium.webdriver.common.by import By
     from selenium.webdriver.support.ui import Select
@@ -171,6 +179,36 @@ def test_submit_a_quick_job_watch_it_succeed_and_open_its_result(
     listed = browser.find_elements(By.CSS_SELECTOR, f"tr[data-job-id='{job_id}']")
     assert listed and "succeeded" in listed[0].text and "pb" in listed[0].text
     shots.save(browser, "jobs-succeeded")
+
+
+def test_compare_ticked_jobs_side_by_side(browser, server: DashboardServer, shots: Screenshots,
+                                          li_job: str) -> None:
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+
+    assert server.wait_job(li_job)["state"] == "succeeded"
+    log_in(browser, server)
+    browser.get(server.url + "/?state=succeeded")
+    boxes = browser.find_elements(By.CSS_SELECTOR, "#job-rows input[name=job]")
+    truck_ids = [b.get_attribute("value") for b in boxes]
+    assert li_job in truck_ids and len(truck_ids) >= 2
+    for box in boxes[:2]:
+        box.send_keys(Keys.SPACE)  # ticked from the keyboard
+    by_id(browser, "compare-selected").click()
+    wait(browser, lambda d: "/compare" in d.current_url)
+    heads = browser.find_elements(By.CSS_SELECTOR, "#compare-table3 thead tr:first-child th[scope=colgroup]")
+    assert len(heads) == 2
+    fuel = browser.find_element(By.CSS_SELECTOR, "#compare-table3 tr[data-attribute=fuel_economy_mpg]")
+    achieved = [float(td.text.rstrip(" ✗")) for td in fuel.find_elements(By.TAG_NAME, "td")[3::3]]
+    expected = []
+    for job_id in truck_ids[:2]:
+        table3 = server.api.get(f"/v1/jobs/{job_id}/result").json()["result"]["table3"]
+        expected.append(next(r["achieved"] for r in table3 if r["name"] == "fuel_economy_mpg"))
+    assert achieved == pytest.approx(expected, rel=1e-3)
+    bars = browser.find_elements(By.CSS_SELECTOR, "#compare-figure-19 svg g.bar rect")
+    assert len(bars) == 8  # four Figure 19 attributes, two jobs
+    assert len(browser.find_elements(By.CSS_SELECTOR, "#compare-designs tbody tr")) > 10
+    shots.save(browser, "compare")
 
 
 def test_a_bad_value_shows_the_apis_message_beside_its_field(

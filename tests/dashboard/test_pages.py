@@ -204,6 +204,19 @@ def test_unknown_and_unfinished_things_get_html_error_pages(client: TestClient) 
         assert words in r.text, path
 
 
+def test_compare_names_the_job_it_cannot_compare(client: TestClient) -> None:
+    login(client, ALICE)
+    queued = submit(client, battery="pb", budget="quick").headers["location"].rsplit("/", 1)[-1]
+    assert "compare-empty" in client.get("/compare").text
+    for query, status, words in [
+        ("job=nope", 404, "job: there is no job nope"),
+        (f"job={queued}", 409, f"job: {queued} is queued"),
+        ("&".join(f"job=j{n}" for n in range(13)), 400, "at most 12"),
+    ]:
+        r = client.get(f"/compare?{query}")
+        assert r.status_code == status and words in r.text, query
+
+
 def test_without_keys_no_login_is_asked(open_client: TestClient) -> None:
     assert open_client.get("/login", follow_redirects=False).status_code == 303
     page = open_client.get("/")

@@ -27,7 +27,19 @@
           holder.innerHTML = html;
           var fresh = holder.querySelector("tbody");
           var old = document.getElementById("job-rows");
-          if (fresh && old) old.replaceWith(fresh);
+          if (fresh && old) {
+            // keep the jobs ticked for comparison across the refresh
+            old.querySelectorAll("input[name=job]:checked").forEach(function (box) {
+              var same = fresh.querySelector("input[name=job][value='" + box.value + "']");
+              if (same) same.checked = true;
+            });
+            var focused = document.activeElement && document.activeElement.id;
+            old.replaceWith(fresh);
+            if (focused && old.contains(document.activeElement) === false) {
+              var again = document.getElementById(focused);
+              if (again) again.focus();
+            }
+          }
         })
         .catch(function () {})
         .finally(function () { setTimeout(tick, 2000); });
