@@ -18,7 +18,7 @@ Battery = Literal["pb", "li", "nimh"]
 class Targets(BaseModel):
     """Vehicle-level targets at GCVW, seed 002 sec. 5 (one-sided; a met target is neutral)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
     fuel_economy_mpg: float = Field(data.FUEL_ECONOMY_TARGET_MPG, gt=0, description=">= target")
     absorbed_power_w: float = Field(data.ABSORBED_POWER_TARGET_W, gt=0, description="<= target")
     speed_degradation_pct: float = Field(data.SPEED_DEGRADATION_TARGET_PCT, gt=0, description="<= target")
@@ -27,7 +27,7 @@ class Targets(BaseModel):
 class Constraints(BaseModel):
     """Vehicle-level design constraints (sources in casestudy.data)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
     grade_speed_min_mph: float = Field(data.GRADE_SPEED_MIN_MPH, gt=0)
     mean_speed_deviation_max_mph: float = Field(data.MEAN_SPEED_DEVIATION_MAX_MPH, gt=0)
     heave_frequency_range_hz: tuple[float, float] = data.HEAVE_FREQUENCY_RANGE_HZ
@@ -44,7 +44,7 @@ class Constraints(BaseModel):
 class Budget(BaseModel):
     """Solver numbers of one run (filled from the preset)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
     vehicle_direct_evaluations: int = Field(gt=0)
     vehicle_sqp_maxiter: int = Field(gt=0)
     suspension_direct_evaluations: int = Field(gt=0)
@@ -89,7 +89,7 @@ class CaseRequest(BaseModel):
     on this machine.
     """
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
     battery: Battery
     budget: Literal["paper", "quick"] = "paper"
     strategy: Literal["epsilon", "al-admm"] = "epsilon"

@@ -288,6 +288,19 @@ def list_sweeps(db: Database, tenant: str, *, after: tuple[datetime, str] | None
         return list(session.scalars(query.order_by(Sweep.created_at.desc(), Sweep.id.desc()).limit(limit)))
 
 
+def sweep_job_counts(db: Database, sweep_ids: Sequence[str]) -> dict[str, dict[str, int]]:
+    """Jobs per state of each sweep, in one grouped query (no job or result rows are loaded)."""
+    counts: dict[str, dict[str, int]] = {sweep_id: {} for sweep_id in sweep_ids}
+    if not sweep_ids:
+        return counts
+    query = (select(Job.sweep_id, Job.state, func.count()).where(Job.sweep_id.in_(list(sweep_ids)))
+             .group_by(Job.sweep_id, Job.state))
+    with db.read() as session:
+        for sweep_id, state, n in session.execute(query):
+            counts[sweep_id][str(state)] = int(n)
+    return counts
+
+
 def cancel_sweep(db: Database, tenant: str, sweep_id: str) -> bool:
     with db.write() as session, session.begin():
         sweep = session.scalar(select(Sweep).where(Sweep.id == sweep_id, Sweep.tenant == tenant))

@@ -17,6 +17,7 @@ from urllib.parse import parse_qsl
 from fastapi import Request
 
 from casestudy.spec import CaseRequest
+from service.dashboard.render import PageError
 from service.kinds import JobKind, JobSpec
 from service.problems import ProblemError
 from service.requests import check_budget, validate_spec
@@ -79,8 +80,7 @@ async def read_form(request: Request) -> dict[str, str]:
     """An urlencoded form body as a dict (the last value of a repeated name wins)."""
     media = request.headers.get("content-type", "").split(";", 1)[0].strip().lower()
     if media != "application/x-www-form-urlencoded":
-        raise ProblemError(415, "the form must be posted as application/x-www-form-urlencoded",
-                           slug="unsupported-media-type")
+        raise PageError(415, "The form must be posted as application/x-www-form-urlencoded.")
     return dict(parse_qsl((await request.body()).decode("utf-8", "replace"), keep_blank_values=True))
 
 

@@ -31,10 +31,14 @@ def _job_or_404(state: State, tenant: str, job_id: str) -> Any:
     return job
 
 
-def convergence_charts(state: State, job_id: str) -> dict[str, Any]:
-    """The two live charts of a job from its stored progress events: inconsistency (log) and objective."""
-    rows = store.list_events(state.db, job_id, after=0, limit=MAX_CHART_EVENTS)
-    points = views.convergence_points(r.data for r in rows if r.type == "progress")
+def convergence_charts(state: State, job: Any) -> dict[str, Any]:
+    """The two live charts of a job from its stored progress events: inconsistency (log) and objective.
+    Only the current attempt counts (a retried job starts its evaluations again), and only its latest
+    MAX_CHART_EVENTS reports, so a long job's chart keeps moving."""
+    after = max(0, job.event_seq - MAX_CHART_EVENTS)
+    rows = store.list_events(state.db, job.id, after=after, limit=MAX_CHART_EVENTS)
+    reports = (r.data for r in rows if r.type == "progress" and r.attempt == job.attempt)
+    points = views.convergence_points(reports)
     return {
         "inconsistency_svg": svg(charts.line_chart_svg(
             [charts.Series("max inconsistency", points.evaluations, points.inconsistency)],
@@ -45,7 +49,7 @@ def convergence_charts(state: State, job_id: str) -> dict[str, Any]:
             title="Objective of the element being solved", x_label="evaluations", y_label="objective",
             chart_id="chart-objective")),
         "points": len(points.evaluations),
-        "last_event_id": rows[-1].seq if rows else 0,
+        "last_event_id": rows[-1].seq if rows else after,
     }
 
 
@@ -74,6 +78,7 @@ def jobs_pages(pages: Pages, registry: KindRegistry) -> APIRouter:
         next_token = (encode_page_token(rows[PAGE_SIZE - 1].created_at, rows[PAGE_SIZE - 1].id)
                       if len(rows) > PAGE_SIZE else None)
         context = {"rows": [views.job_row(r) for r in rows[:PAGE_SIZE]], "job_state": job_state,
+                   "page_token": page_token,
                    "states": [s.value for s in JobState], "next_token": next_token,
                    "can_submit": bool(form_fields)}
         name = "_job_rows.html" if fragment else "jobs.html"
@@ -117,13 +122,13 @@ def jobs_pages(pages: Pages, registry: KindRegistry) -> APIRouter:
         job = _job_or_404(state, viewer, job_id)
         row = views.job_row(job)
         context = {"job": job, "row": row, "progress": job.progress or {},
-                   "has_result": job.state == JobState.succeeded, **convergence_charts(state, job_id)}
+                   "has_result": job.state == JobState.succeeded, **convergence_charts(state, job)}
         return pages.render(request, "job.html", context, tenant=viewer)
 
     @router.get("/jobs/{job_id}/convergence", response_class=HTMLResponse)
     def job_convergence(request: Request, state: State, viewer: Viewer, job_id: str) -> Response:
-        _job_or_404(state, viewer, job_id)
-        return pages.render(request, "_convergence.html", convergence_charts(state, job_id), tenant=viewer)
+        job = _job_or_404(state, viewer, job_id)
+        return pages.render(request, "_convergence.html", convergence_charts(state, job), tenant=viewer)
 
     @router.get("/jobs/{job_id}/events")
     async def job_events(
@@ -145,6 +150,13 @@ def jobs_pages(pages: Pages, registry: KindRegistry) -> APIRouter:
         if store.cancel_job(state.db, viewer, job_id) is None:
             raise PageError(404, f"There is no job {job_id}.")
         return RedirectResponse(f"/jobs/{job_id}", status_code=303)
+
+    @router.get("/jobs/{job_id}/delete", response_class=HTMLResponse)
+    def confirm_delete(request: Request, state: State, viewer: Viewer, job_id: str) -> Response:
+        job = _job_or_404(state, viewer, job_id)
+        if not views.is_finished(job.state):
+            raise PageError(409, f"Job {job_id} is {job.state}; cancel it first, then delete it.")
+        return pages.render(request, "delete.html", {"job": job}, tenant=viewer)
 
     @router.post("/jobs/{job_id}/delete")
     async def delete_job(request: Request, state: State, viewer: Viewer, job_id: str) -> Response:
@@ -177,7 +189,10 @@ def jobs_pages(pages: Pages, registry: KindRegistry) -> APIRouter:
         result = store.get_result(state.db, job_id)
         if result is None or name not in result.plots:
             raise PageError(404, f"Job {job_id} has no plot {name!r}.")
-        return FileResponse(state.settings.plots_dir / job_id / f"{name}.png", media_type="image/png")
+        path = state.settings.plots_dir / job_id / f"{name}.png"
+        if not path.is_file():
+            raise PageError(404, f"The plot {name!r} of job {job_id} is no longer on the server's disk.")
+        return FileResponse(path, media_type="image/png")
 
     return router
 
@@ -187,8 +202,12 @@ def _history_chart(result: dict[str, Any]) -> Any:
     history = result.get("history")
     if not isinstance(history, list) or not history:
         return None
-    xs = [float(h["iteration"]) for h in history]
-    ys = [float(h["max_inconsistency"]) for h in history]
+    pairs = [(h.get("iteration"), h.get("max_inconsistency")) for h in history if isinstance(h, dict)]
+    number = int | float
+    points = [(float(x), float(y)) for x, y in pairs if isinstance(x, number) and isinstance(y, number)]
+    if not points:
+        return None
+    xs, ys = [p[0] for p in points], [p[1] for p in points]
     return svg(charts.line_chart_svg([charts.Series("max inconsistency", xs, ys)],
                                      title="Inconsistency per ATC iteration", x_label="ATC iteration",
                                      y_label="relative inconsistency", log_y=True, chart_id="chart-history"))

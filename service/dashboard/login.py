@@ -24,6 +24,7 @@ def login_pages(pages: Pages) -> APIRouter:
 
     @router.post("/login", response_class=HTMLResponse)
     async def login(request: Request, state: State) -> Response:
+        pages.check_origin(request)
         form = await read_form(request)
         target = safe_next(form.get("next"))
         if not state.key_hashes:
@@ -38,7 +39,8 @@ def login_pages(pages: Pages) -> APIRouter:
         return response
 
     @router.post("/logout")
-    def logout() -> Response:
+    def logout(request: Request) -> Response:
+        pages.check_origin(request)
         response = RedirectResponse("/login", status_code=303)
         response.delete_cookie(COOKIE_NAME, path="/")
         return response

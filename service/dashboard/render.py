@@ -11,7 +11,7 @@ from fastapi.templating import Jinja2Templates
 from markupsafe import Markup
 
 from service.dashboard import views
-from service.dashboard.session import CsrfTokens, tenant_of_request
+from service.dashboard.session import CsrfTokens, posted_from_this_site, tenant_of_request
 
 TEMPLATES_DIR = Path(__file__).parent / "templates"
 
@@ -54,7 +54,14 @@ class Pages:
     def error(self, request: Request, exc: PageError) -> HTMLResponse:
         return self.render(request, "error.html", {"status": exc.status, "message": exc.message}, exc.status)
 
+    @staticmethod
+    def check_origin(request: Request) -> None:
+        if not posted_from_this_site(request):
+            raise PageError(403, "This form was sent from another site; open the dashboard and submit it "
+                                 "there.")
+
     def check_csrf(self, request: Request, tenant: str, token: str | None) -> None:
+        self.check_origin(request)
         if not self.csrf.valid(tenant, request, token):
             raise PageError(403, "This form has expired or did not come from this dashboard: reload the page "
                                  "and submit it again.")

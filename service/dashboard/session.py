@@ -8,6 +8,8 @@ service has the single tenant `local` and the dashboard asks for nothing.
 
 Every form POST carries a CSRF token: an HMAC, under a secret drawn when the app is built, of the tenant and
 the cookie. Another site can make a browser send the cookie (SameSite aside) but cannot read the token.
+Every dashboard POST, /login and /logout included, must also come from this site as the browser tells it
+(`Sec-Fetch-Site`, `Origin`): that stops another site signing a browser into the attacker's tenant.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import hashlib
 import hmac
 import secrets
 from typing import Annotated
-from urllib.parse import quote
+from urllib.parse import quote, urlsplit
 
 from fastapi import Depends, Request
 
@@ -67,6 +69,18 @@ def safe_next(next_path: str | None) -> str:
     if not next_path or not next_path.startswith("/") or next_path.startswith("//") or "\\" in next_path:
         return "/"
     return next_path
+
+
+def posted_from_this_site(request: Request) -> bool:
+    """False when the browser says the POST comes from another site (Fetch metadata, then Origin). Clients
+    that send neither header (curl, tests) are not browsers a site can drive, and pass."""
+    fetch_site = request.headers.get("sec-fetch-site")
+    if fetch_site is not None and fetch_site not in {"same-origin", "none"}:
+        return False
+    origin = request.headers.get("origin")
+    if origin is None:
+        return True
+    return origin != "null" and urlsplit(origin).netloc == request.headers.get("host", "")
 
 
 class CsrfTokens:

@@ -2,6 +2,8 @@
 
 # No `from __future__ import annotations`: FastAPI reads the route annotations at run time.
 
+from dataclasses import dataclass
+from datetime import datetime
 from typing import Annotated, Any
 from urllib.parse import urlencode
 
@@ -20,6 +22,26 @@ from service.schemas import FINISHED_STATES
 
 PAGE_SIZE = 25
 PREFERRED_METRICS = ("fuel_economy_mpg", "absorbed_power_w", "speed_degradation_pct", "inconsistency")
+
+
+@dataclass(frozen=True)
+class SweepLine:
+    """One line of the sweep list: counted in the database, without loading the sweep's jobs."""
+
+    id: str
+    kind: str
+    fields: list[str]
+    total: int
+    counts: dict[str, int]
+    state: str
+    created_at: datetime
+
+    @classmethod
+    def of(cls, sweep: Any, counts: dict[str, int]) -> "SweepLine":
+        total = sum(counts.values())
+        unfinished = sum(n for s, n in counts.items() if s not in FINISHED_STATES)
+        return cls(sweep.id, sweep.kind, list(sweep.request.get("grid", {})), total, counts,
+                   "running" if unfinished else "finished", sweep.created_at)
 
 
 def sweep_rows(sweep: Any, jobs: list[Any], results: dict[str, Any]) -> list[dict[str, Any]]:
@@ -50,11 +72,9 @@ def sweeps_pages(pages: Pages) -> APIRouter:
         rows = store.list_sweeps(state.db, viewer, after=after, limit=PAGE_SIZE + 1)
         next_token = (encode_page_token(rows[PAGE_SIZE - 1].created_at, rows[PAGE_SIZE - 1].id)
                       if len(rows) > PAGE_SIZE else None)
-        sweeps = []
-        for row in rows[:PAGE_SIZE]:
-            found = store.get_sweep(state.db, viewer, row.id)
-            if found is not None:
-                sweeps.append((sweep_out(*found), list(found[0].request.get("grid", {}))))
+        shown = rows[:PAGE_SIZE]
+        counts = store.sweep_job_counts(state.db, [s.id for s in shown])
+        sweeps = [SweepLine.of(s, counts[s.id]) for s in shown]
         context = {"sweeps": sweeps, "next_token": next_token}
         return pages.render(request, "sweeps.html", context, tenant=viewer)
 

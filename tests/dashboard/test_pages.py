@@ -184,9 +184,65 @@ def test_cancel_and_delete_from_the_job_page(client: TestClient) -> None:
     assert client.post(f"/jobs/{job_id}/cancel", data={"csrf_token": token}).status_code == 200
     page = client.get(f"/jobs/{job_id}").text
     assert 'data-state="cancelled"' in page and 'id="delete-job"' in page and "data-job-live" not in page
+    confirm = client.get(f"/jobs/{job_id}/delete")  # the link asks first; nothing is deleted yet
+    assert 'id="confirm-delete"' in confirm.text and client.get(f"/jobs/{job_id}").status_code == 200
     r = client.post(f"/jobs/{job_id}/delete", data={"csrf_token": token}, follow_redirects=False)
     assert r.status_code == 303
     assert client.get(f"/jobs/{job_id}").status_code == 404
+
+
+@pytest.mark.parametrize("headers", [{"Origin": "http://evil.example"}, {"Sec-Fetch-Site": "cross-site"},
+                                     {"Origin": "null"}])
+def test_posts_from_another_site_are_refused_even_with_a_token(client: TestClient, headers) -> None:
+    r = client.post("/login", data={"api_key": BOB, "next": "/"}, headers=headers, follow_redirects=False)
+    assert r.status_code == 403 and "set-cookie" not in r.headers  # no signing in to an attacker's tenant
+    login(client, ALICE)
+    tokens = form_tokens(client.get("/jobs/new").text)
+    r = client.post("/jobs/new", data={**tokens, "battery": "pb"}, headers=headers)
+    assert r.status_code == 403
+    assert client.get("/v1/jobs", headers={"Authorization": f"Bearer {ALICE}"}).json()["items"] == []
+    same = {"Origin": "http://testserver", "Sec-Fetch-Site": "same-origin"}
+    assert client.post("/jobs/new", data={**tokens, "battery": "pb"}, headers=same,
+                       follow_redirects=False).status_code == 303
+
+
+@pytest.mark.parametrize("value", ["inf", "-Infinity", "1e400"])
+def test_an_infinite_number_is_a_field_error_in_the_form_and_the_api(client: TestClient, value: str) -> None:
+    login(client, ALICE)
+    r = submit(client, battery="pb", **{"targets.fuel_economy_mpg": value})
+    assert r.status_code == 422 and "finite number" in r.text
+    api = client.post("/v1/jobs", content=f'{{"battery": "pb", "targets": {{"fuel_economy_mpg": {value}}}}}',
+                      headers={"Authorization": f"Bearer {ALICE}", "Content-Type": "application/json"})
+    if value == "inf":  # not JSON at all
+        assert api.status_code == 400, api.text
+    else:  # Python's JSON reads -Infinity and 1e400 as infinite floats: the model refuses them (was a 500)
+        assert api.status_code == 422 and "finite number" in api.json()["errors"][0]["message"], api.text
+    assert client.get("/v1/jobs", headers={"Authorization": f"Bearer {ALICE}"}).json()["items"] == []
+
+
+def test_the_list_refresh_stays_on_its_page(client: TestClient) -> None:
+    login(client, ALICE)
+    for seed in range(27):
+        client.post("/v1/jobs", json={"battery": "pb", "seed": seed},
+                    headers={"Authorization": f"Bearer {ALICE}"})
+    first = client.get("/").text
+    token = re.search(r'page_token=([^"&]+)" rel="next"', first).group(1)
+    second = client.get(f"/?page_token={token}").text
+    fragment_url = html.unescape(re.search(r'data-fragment-url="([^"]+)"', second).group(1))
+    assert f"page_token={token}" in fragment_url
+    rows = re.findall(r'data-job-id="([^"]+)"', client.get(fragment_url).text)
+    assert rows == re.findall(r'data-job-id="([^"]+)"', second) and len(rows) == 2
+
+
+def test_the_sweep_list_counts_jobs_per_state(client: TestClient) -> None:
+    grid = {"battery": ["pb", "li"], "seed": [0, 1, 2]}
+    sweep = client.post("/v1/sweeps", headers={"Authorization": f"Bearer {ALICE}"},
+                        json={"base": {"budget": "quick"}, "grid": grid})
+    assert sweep.status_code == 202, sweep.text
+    login(client, ALICE)
+    page = client.get("/sweeps").text
+    row = re.search(rf'<tr><td><a href="/sweeps/{sweep.json()["id"]}">.*?</tr>', page, re.S).group(0)
+    assert "battery × seed" in row and ">6<" in row and "queued 6" in row and "running" in row
 
 
 def test_unknown_and_unfinished_things_get_html_error_pages(client: TestClient) -> None:
