@@ -3,7 +3,7 @@
 # tests can run it outside Docker (tests/scaleout/test_containers.py). Usage: docker/install.sh [CHECKOUT]
 # Installs the package (not editable) with the [dask] extra and the PostgreSQL driver, then checks that the
 # installed copy carries what the image needs: the pre-trained surrogate artifacts, the database
-# migrations, the console script, and Dask.
+# migrations, the dashboard's templates and static files, the console script, and Dask.
 set -euo pipefail
 SRC="$(cd "${1:-$(dirname "$0")/..}" && pwd)"
 python -m pip install --no-cache-dir --no-compile "${SRC}[dask]" "psycopg[binary]>=3.1"
@@ -12,6 +12,8 @@ python - <<'PY'
 import shutil
 
 import service.executors
+from service.dashboard import STATIC_DIR
+from service.dashboard.render import TEMPLATES_DIR
 from service.db.migrate import head_revision
 from surrogates.artifacts import DEFAULT_ARTIFACT
 
@@ -19,6 +21,8 @@ for suffix in (".npz", ".json"):
     artifact = DEFAULT_ARTIFACT.with_suffix(suffix)
     assert artifact.is_file(), f"surrogate artifact missing from the installed package: {artifact}"
 assert "site-packages" in str(DEFAULT_ARTIFACT), f"not the installed copy: {DEFAULT_ARTIFACT}"
+for asset in (TEMPLATES_DIR / "base.html", TEMPLATES_DIR / "result.html", STATIC_DIR / "dashboard.js"):
+    assert asset.is_file(), f"dashboard asset missing from the installed package: {asset}"
 assert service.executors.have_dask(), "dask.distributed is not installed"
 assert shutil.which("truck-atc"), "console script truck-atc not on PATH"
 print(f"truck-atc installed: schema revision {head_revision()}, surrogate {DEFAULT_ARTIFACT.name}")
