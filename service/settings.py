@@ -63,7 +63,10 @@ class Settings(BaseSettings):
     poll_interval_s: float = Field(0.5, gt=0, description="runner's idle wait between queue scans")
     max_attempts: int = Field(3, ge=1, description="attempts before a job whose lease expired fails")
     job_timeout_s: float = Field(6 * 3600.0, gt=0, description="wall-clock limit of one attempt")
-    progress_interval_s: float = Field(0.2, ge=0, description="minimum time between stored progress events")
+    progress_interval_s: float = Field(
+        0.2, ge=0, description="minimum time between stored progress events of one element (a report on "
+        "another element, e.g. the next ATC subproblem, is always stored)"
+    )
 
     max_queued_jobs: int = Field(1000, ge=1, description="beyond this, POST answers 429 with Retry-After")
     retry_after_s: int = Field(10, ge=1)

@@ -61,12 +61,18 @@ def _database(url: str) -> Database:
 
 
 class _Reporter:
-    """The progress callback handed to the kind's run function."""
+    """The progress callback handed to the kind's run function. Reports are stored at most once per
+    `progress_interval_s`, except that a report naming another element than the last stored one always is:
+    a coordination run reports once per subproblem solve, and each of those is a point of its convergence
+    chart, while a kind reporting every inner iteration of one element is still throttled."""
+
+    _UNSET = object()
 
     def __init__(self, item: WorkItem, db: Database, cache: EvaluationCache | None = None) -> None:
         self.item, self.db, self.cache = item, db, cache
         self.start = time.monotonic()
         self.last_check = -float("inf")
+        self.last_element: object = self._UNSET
         self.latest: dict[str, Any] = {}
         self.pending = False
 
@@ -89,9 +95,10 @@ class _Reporter:
         elapsed = self.elapsed()
         if elapsed > item.timeout_s:
             raise JobTimeout(f"attempt exceeded job_timeout_s = {item.timeout_s:g} s")
-        if elapsed - self.last_check < item.progress_interval_s:
+        element = fields.get("element")
+        if elapsed - self.last_check < item.progress_interval_s and element == self.last_element:
             return
-        self.last_check = elapsed
+        self.last_check, self.last_element = elapsed, element
         state = record_progress(self.db, item.job_id, item.attempt, item.owner, self.snapshot())
         self.pending = False
         if state == JobState.cancelling:

@@ -69,6 +69,20 @@ def test_progress_writes_are_throttled_by_the_interval(db, tmp_path) -> None:
     assert [e.data["iteration"] for e in progress] == [1, final]  # the first report, then the final snapshot
 
 
+def test_a_report_on_another_element_is_stored_whatever_the_interval(db, tmp_path) -> None:
+    """An ATC run reports once per subproblem solve: each is a point of the convergence chart."""
+    from service.worker import _Reporter
+
+    item = claimed(db, tmp_path, {"kind": "test-minimize"}, progress_interval_s=3600.0)
+    report = _Reporter(item, db)
+    sweep = ["vehicle", "engine", "engine", "front", "rear", None]
+    for n, element in enumerate(sweep * 2):
+        report(iteration=1 + n // len(sweep), element=element, evaluations=10 * n)
+    stored = [e.data["evaluations"] for e in store.list_events(db, item.job_id, after=0, limit=99)
+              if e.type == "progress"]
+    assert stored == [0, 10, 30, 40, 50, 60, 70, 90, 100, 110]  # the repeated engine report is throttled
+
+
 def test_cancel_stops_the_run_at_the_next_callback(db, tmp_path) -> None:
     item = claimed(db, tmp_path, {"kind": "test-minimize", "max_iter": 5000, "delay_s": 0.005})
     timer = threading.Timer(0.3, store.cancel_job, args=(db, "t", item.job_id))
