@@ -46,7 +46,7 @@ def convergence_charts(state: State, job: Any) -> dict[str, Any]:
             log_y=True, chart_id="chart-inconsistency")),
         "objective_svg": svg(charts.line_chart_svg(
             [charts.Series("best objective", points.evaluations, points.objective)],
-            title="Objective of the element being solved", x_label="evaluations", y_label="objective",
+            title="Design objective", x_label="evaluations", y_label="objective",
             chart_id="chart-objective")),
         "points": len(points.evaluations),
         "last_event_id": rows[-1].seq if rows else after,
