@@ -3,12 +3,13 @@
 
 from __future__ import annotations
 
+import html
 from http import HTTPStatus
 from typing import Any
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import JSONResponse
+from fastapi.responses import HTMLResponse, JSONResponse, Response
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from service.schemas import FieldError, Problem
@@ -114,8 +115,15 @@ async def _on_problem(request: Request, exc: ProblemError) -> JSONResponse:
     )
 
 
-async def _on_unexpected(request: Request, exc: Exception) -> JSONResponse:
-    return problem_response(request, 500, f"internal error: {type(exc).__name__}", slug="internal")
+async def _on_unexpected(request: Request, exc: Exception) -> Response:
+    detail = f"internal error: {type(exc).__name__}"
+    if not request.url.path.startswith("/v1/") and "text/html" in request.headers.get("accept", ""):
+        # a dashboard page: a browser shows this, not a problem document
+        body = (f"<!doctype html><html lang=en><meta charset=utf-8><title>Error 500 · truck-atc</title>"
+                f"<h1>Error 500</h1><p role=alert>{html.escape(detail)}; the server log has the details.</p>"
+                f'<p><a href="/">Back to the jobs</a></p></html>')
+        return HTMLResponse(body, status_code=500)
+    return problem_response(request, 500, detail, slug="internal")
 
 
 def install(app: FastAPI) -> None:

@@ -322,3 +322,19 @@ def test_the_api_still_takes_only_json(open_client: TestClient) -> None:
     assert r.status_code == 415
     r = open_client.post("/jobs/new", content=b"battery=pb", headers={"Content-Type": "text/plain"})
     assert r.status_code == 415
+
+
+def test_an_unexpected_error_is_an_html_page_for_a_browser_and_a_problem_for_the_api(tmp_path: Path) -> None:
+    app = create_app(make_settings(tmp_path, runner_enabled=False, job_kinds=KINDS, default_kind="truck"))
+
+    def broken() -> None:
+        raise RuntimeError("secret detail")
+
+    app.add_api_route("/broken", broken, include_in_schema=False)
+    app.add_api_route("/v1/broken", broken, include_in_schema=False)
+    with TestClient(app, raise_server_exceptions=False) as c:
+        page = c.get("/broken", headers={"Accept": "text/html"})
+        assert page.status_code == 500 and page.headers["content-type"].startswith("text/html")
+        assert "RuntimeError" in page.text and "secret detail" not in page.text
+        api = c.get("/v1/broken", headers={"Accept": "text/html"})
+        assert api.status_code == 500 and api.headers["content-type"] == "application/problem+json"
