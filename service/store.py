@@ -14,7 +14,7 @@ from typing import Any
 
 from sqlalchemy import delete, func, select, tuple_, update
 from sqlalchemy.exc import IntegrityError
-from sqlalchemy.orm import Session
+from sqlalchemy.orm import Session, load_only
 
 from service.db.engine import Database
 from service.db.tables import Evaluation, Event, Job, Result, Sweep, Tenant
@@ -266,6 +266,8 @@ def create_sweep(
 
 
 def get_sweep(db: Database, tenant: str, sweep_id: str) -> tuple[Sweep, list[Job], dict[str, Result]] | None:
+    """The sweep, its jobs in grid order, and their results with only `summary` loaded (a sweep's table is
+    made of summaries; a truck result's full data is tens of kB per job)."""
     with db.read() as session:
         sweep = session.scalar(select(Sweep).where(Sweep.id == sweep_id, Sweep.tenant == tenant))
         if sweep is None:
@@ -275,7 +277,11 @@ def get_sweep(db: Database, tenant: str, sweep_id: str) -> tuple[Sweep, list[Job
         )
         results = {
             r.job_id: r
-            for r in session.scalars(select(Result).where(Result.job_id.in_([j.id for j in jobs])))
+            for r in session.scalars(
+                select(Result)
+                .options(load_only(Result.job_id, Result.summary, raiseload=True))
+                .where(Result.job_id.in_([j.id for j in jobs]))
+            )
         }
         return sweep, jobs, results
 
