@@ -1,6 +1,5 @@
 """The pre-trained default artifact shipped in the package (150 map + 300 fuelling samples)."""
 
-import time
 import warnings
 
 import numpy as np
@@ -29,17 +28,15 @@ def test_default_artifact_ships_with_paper_sample_sizes_and_cv_below_paper_figur
     assert meta["provenance"]["engine_model_version"].startswith("engine-")
 
 
-def test_default_predicts_engine_maps_on_the_engine_speed_grid_fast(default):
+def test_default_predicts_engine_maps_on_the_engine_speed_grid(default):
+    """The map's shape and physics; its speed (goal 1 ms) is a figure of `truck-atc bench surrogates`,
+    never a pass/fail bound on a shared machine."""
     x = np.array([12.7e-3, 15.0, 2.5 * 101_325.0, 1800 * np.pi / 30, 345.0])
     m = default.predict_map(x)
     assert isinstance(m, EngineMap)
     assert np.array_equal(m.speed_rad_s, DEFAULT_SPEED_GRID_RAD_S)
     assert np.all(np.diff(m.max_torque(m.speed_rad_s)[:8]) > -50.0)  # full-load torque rises to its peak
     assert np.all(m.closed_throttle_torque(m.speed_rad_s) < 0)
-    t0 = time.perf_counter()
-    for _ in range(200):
-        default.predict_map(x)
-    assert (time.perf_counter() - t0) / 200 < 5e-3  # goal 1 ms; loose bound for a shared machine
 
 
 @pytest.mark.slow
