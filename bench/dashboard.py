@@ -44,7 +44,7 @@ def main() -> int:
 
     with tempfile.TemporaryDirectory() as tmp:
         settings = Settings(data_dir=Path(tmp), workers=1, poll_interval_s=0.05)
-        with TestClient(create_app(settings)) as client:
+        with TestClient(create_app(settings), base_url="http://localhost") as client:
             job = client.post("/v1/jobs", json={"battery": "pb", "budget": "quick"}).json()
             deadline = time.monotonic() + 600
             while client.get(f"/v1/jobs/{job['id']}").json()["state"] != "succeeded":

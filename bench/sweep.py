@@ -91,7 +91,7 @@ def _via_service(mode: str, kind_path: str, kind: str, base: dict, grid: dict, w
             poll_interval_s=0.05,
             progress_interval_s=1.0,
         )
-        with TestClient(create_app(settings)) as client:
+        with TestClient(create_app(settings), base_url="http://localhost") as client:
             if mode == "dask":  # the cluster starts with the app; time the sweep, not the start-up
                 from service.executors import dask_client
 

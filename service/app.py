@@ -24,7 +24,7 @@ from service.db.engine import open_database
 from service.db.migrate import upgrade_to_head
 from service.deps import ServiceState
 from service.kinds import load_registry
-from service.middleware import BodyGuard
+from service.middleware import BodyGuard, LoopbackHostGuard
 from service.routes.evaluate import evaluate_router
 from service.routes.jobs import jobs_router
 from service.routes.sweeps import sweeps_router
@@ -96,6 +96,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.union_tags = frozenset(registry.names())
     problems.install(app)
     app.add_middleware(BodyGuard, max_bytes=settings.max_body_bytes)
+    if not key_hashes:  # loopback-only service: refuse DNS-rebound requests
+        app.add_middleware(LoopbackHostGuard, allowed=frozenset(settings.allowed_hosts))
     app.include_router(system_router(registry))
     app.include_router(jobs_router(registry, settings.max_page_size))
     app.include_router(sweeps_router(registry, settings.max_page_size))

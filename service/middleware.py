@@ -74,7 +74,7 @@ class BodyGuard:
 
     @staticmethod
     async def _reject(scope: Scope, send: Send, status: int, slug: str, detail: str) -> None:
-        titles = {413: "Content Too Large", 415: "Unsupported Media Type"}
+        titles = {403: "Forbidden", 413: "Content Too Large", 415: "Unsupported Media Type"}
         problem = {
             "type": PROBLEM_TYPE_BASE + slug,
             "title": titles[status],
@@ -95,3 +95,39 @@ class BodyGuard:
             }
         )
         await send({"type": "http.response.body", "body": body})
+
+
+LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "::1"})
+
+
+def host_name(host_header: str) -> str:
+    """The name of a Host header without its port (`[::1]:8000` -> `::1`), lower case."""
+    host = host_header.strip().lower()
+    if host.startswith("["):
+        return host[1:].split("]", 1)[0]
+    return host.rsplit(":", 1)[0] if host.count(":") == 1 else host
+
+
+class LoopbackHostGuard:
+    """Without API keys the service listens on loopback only, but a web page can still reach it through
+    DNS rebinding (its own domain re-pointed at 127.0.0.1) and read what it sends back. Such a request
+    names the attacker's domain in its Host header: only loopback names (and `allowed` extras) pass."""
+
+    def __init__(self, app: ASGIApp, allowed: frozenset[str] = frozenset()) -> None:
+        self.app = app
+        self.allowed = LOOPBACK_NAMES | {a.lower() for a in allowed}
+
+    def accepts(self, host_header: str) -> bool:
+        name = host_name(host_header).rstrip(".")
+        return name in self.allowed or name.endswith(".localhost")  # RFC 6761: *.localhost is loopback
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] in ("http", "websocket"):
+            headers = dict(scope["headers"])
+            host = headers.get(b"host", b"").decode("latin-1")
+            if not self.accepts(host):
+                detail = (f"Host {host!r} is not this machine: without API keys the service answers only to "
+                          "localhost names (TRUCK_ATC_ALLOWED_HOSTS adds more)")
+                await BodyGuard._reject(scope, send, 403, "host-not-allowed", detail)
+                return
+        await self.app(scope, receive, send)

@@ -54,6 +54,10 @@ class Settings(BaseSettings):
         None, description="comma-separated `tenant:key` pairs; key may be `sha256:<hex>` (hashed at rest)"
     )
     api_keys_file: Path | None = Field(None, description="file of `tenant key` lines, same key syntax")
+    allowed_hosts: tuple[str, ...] = Field(
+        (), description="without API keys, Host names accepted besides localhost, 127.0.0.1 and ::1 (the "
+        "guard against DNS rebinding)"
+    )
 
     job_kinds: tuple[str, ...] = DEFAULT_JOB_KINDS
     default_kind: str = Field("truck", description="kind of a job body without a `kind` field")

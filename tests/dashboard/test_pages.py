@@ -338,3 +338,20 @@ def test_an_unexpected_error_is_an_html_page_for_a_browser_and_a_problem_for_the
         assert "RuntimeError" in page.text and "secret detail" not in page.text
         api = c.get("/v1/broken", headers={"Accept": "text/html"})
         assert api.status_code == 500 and api.headers["content-type"] == "application/problem+json"
+
+
+@pytest.mark.parametrize(("host", "status"), [("evil.example", 403), ("evil.example:8000", 403),
+                                              ("127.0.0.1.evil.example", 403), ("localhost:8000", 200),
+                                              ("127.0.0.1:8000", 200), ("[::1]:8000", 200),
+                                              ("app.localhost", 200)])
+def test_without_keys_a_dns_rebound_host_is_refused(open_client: TestClient, host: str, status: int) -> None:
+    for path in ("/", "/v1/jobs"):
+        r = open_client.get(path, headers={"Host": host})
+        assert r.status_code == status, (host, path)
+    if status == 403:
+        assert "not this machine" in open_client.get("/", headers={"Host": host}).json()["detail"]
+
+
+def test_with_keys_any_host_is_served(client: TestClient) -> None:
+    r = client.get("/v1/jobs", headers={"Host": "truck-atc.example.org", "Authorization": f"Bearer {ALICE}"})
+    assert r.status_code == 200
