@@ -21,7 +21,8 @@ for suffix in (".npz", ".json"):
     artifact = DEFAULT_ARTIFACT.with_suffix(suffix)
     assert artifact.is_file(), f"surrogate artifact missing from the installed package: {artifact}"
 assert "site-packages" in str(DEFAULT_ARTIFACT), f"not the installed copy: {DEFAULT_ARTIFACT}"
-for asset in (TEMPLATES_DIR / "base.html", TEMPLATES_DIR / "result.html", STATIC_DIR / "dashboard.js"):
+for asset in (TEMPLATES_DIR / "base.html", TEMPLATES_DIR / "result.html", STATIC_DIR / "dashboard.js",
+              STATIC_DIR / "swagger-ui" / "swagger-ui-bundle.js"):
     assert asset.is_file(), f"dashboard asset missing from the installed package: {asset}"
 assert service.executors.have_dask(), "dask.distributed is not installed"
 assert shutil.which("truck-atc"), "console script truck-atc not on PATH"

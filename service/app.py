@@ -91,6 +91,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         summary="Analytical target cascading jobs and sweeps over HTTP",
         description=API_DESCRIPTION,
         lifespan=lifespan,
+        docs_url=None,  # served by the dashboard from packaged Swagger UI files, not a CDN
+        redoc_url=None,
     )
     app.state.service = None
     app.state.union_tags = frozenset(registry.names())

@@ -12,6 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from fastapi import FastAPI, Request
+from fastapi.openapi.docs import get_swagger_ui_html
 from fastapi.responses import HTMLResponse, RedirectResponse
 from fastapi.staticfiles import StaticFiles
 
@@ -35,6 +36,17 @@ def install(app: FastAPI, registry: KindRegistry) -> None:
     app.include_router(sweeps_pages(pages))
     app.include_router(compare_pages(pages))
     app.mount("/static", StaticFiles(directory=STATIC_DIR), name="static")
+
+    @app.get("/docs", include_in_schema=False)
+    def api_docs() -> HTMLResponse:
+        """Swagger UI for the OpenAPI schema, from the package's own copy (static/swagger-ui/SOURCE.md)."""
+        return get_swagger_ui_html(
+            openapi_url=app.openapi_url or "/openapi.json", title=f"{app.title} API",
+            swagger_js_url="/static/swagger-ui/swagger-ui-bundle.js",
+            swagger_css_url="/static/swagger-ui/swagger-ui.css",
+            swagger_favicon_url="/static/swagger-ui/favicon-32x32.png",
+            swagger_ui_parameters={"validatorUrl": None},  # no call to swagger.io's online validator
+        )
 
     async def on_login_required(request: Request, exc: LoginRequired) -> RedirectResponse:
         url = login_url(exc.next_path) + ("&expired=1" if exc.reason else "")

@@ -291,6 +291,19 @@ def test_sweep_table_and_heat_map(browser, server: DashboardServer, shots: Scree
     shots.save(browser, "sweeps")
 
 
+def test_the_api_docs_render_from_the_packages_own_files(browser, server: DashboardServer,
+                                                        shots: Screenshots) -> None:
+    """Swagger UI (vendored, not from a CDN: this machine has no internet) renders the OpenAPI 3.1 schema."""
+    from selenium.webdriver.common.by import By
+
+    browser.get(server.url + "/docs")
+    wait(browser, lambda d: d.find_elements(By.CSS_SELECTOR, ".opblock"), timeout=30,
+         message="Swagger UI rendered no operation")
+    paths = {e.text for e in browser.find_elements(By.CSS_SELECTOR, ".opblock-summary-path")}
+    assert {"/v1/jobs", "/v1/jobs/{job_id}/result", "/v1/sweeps"} <= paths
+    shots.save(browser, "api-docs")
+
+
 def test_static_pages_read_without_javascript(server: DashboardServer, shots: Screenshots) -> None:
     from selenium.webdriver.common.by import By
 
