@@ -107,12 +107,23 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     if evaluations is not None:
         app.include_router(evaluations)
     install_dashboard(app, registry)
-    _add_problem_schema(app)
+    _complete_schema(app)
     return app
 
 
-def _add_problem_schema(app: FastAPI) -> None:
-    """Put the Problem model in components/schemas (the routes' problem responses refer to it)."""
+BEARER_SCHEME = {
+    "type": "http",
+    "scheme": "bearer",
+    "description": "An API key of the service: `Authorization: Bearer <key>`. Needed only when the service "
+    "has keys configured (TRUCK_ATC_API_KEYS); without keys every request is the tenant `local`.",
+}
+
+
+def _complete_schema(app: FastAPI) -> None:
+    """Put the Problem model in components/schemas (the routes' problem responses refer to it), and
+    declare the API key as optional security for the whole API: `[{}, {"apiKey": []}]` at the top level,
+    so /docs can send a key while a keyless service (and the generated client's plain `Client`) needs none.
+    """
     original = app.openapi
 
     def openapi() -> dict:
@@ -123,6 +134,8 @@ def _add_problem_schema(app: FastAPI) -> None:
             )
             defs = schema["components"]["schemas"]["Problem"].pop("$defs", {})
             schema["components"]["schemas"].update(defs)
+            schema["components"]["securitySchemes"] = {"apiKey": BEARER_SCHEME}
+            schema["security"] = [{}, {"apiKey": []}]
             app.openapi_schema = schema
         return app.openapi_schema
 

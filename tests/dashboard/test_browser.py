@@ -301,6 +301,30 @@ def test_the_api_docs_render_from_the_packages_own_files(browser, server: Dashbo
          message="Swagger UI rendered no operation")
     paths = {e.text for e in browser.find_elements(By.CSS_SELECTOR, ".opblock-summary-path")}
     assert {"/v1/jobs", "/v1/jobs/{job_id}/result", "/v1/sweeps"} <= paths
+    # "Try it out" on GET /v1/jobs: refused without the key, answered once it is entered under Authorize
+    block = next(b for b in browser.find_elements(By.CSS_SELECTOR, ".opblock-get")
+                 if b.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text == "/v1/jobs")
+    block.find_element(By.CSS_SELECTOR, ".opblock-summary").click()
+    wait(browser, lambda d: block.find_elements(By.CSS_SELECTOR, "button.try-out__btn"))[0].click()
+
+    def execute() -> str:
+        wait(browser, lambda d: block.find_elements(By.CSS_SELECTOR, "button.execute"))[0].click()
+        cell = ".live-responses-table tbody .response-col_status"
+        wait(browser, lambda d: block.find_elements(By.CSS_SELECTOR, cell) and
+             block.find_element(By.CSS_SELECTOR, cell).text.strip().isdigit())
+        status = block.find_element(By.CSS_SELECTOR, cell).text.strip()
+        clear = block.find_elements(By.CSS_SELECTOR, "button.btn-clear")
+        if clear:
+            clear[0].click()
+        return status
+
+    assert execute() == "401"
+    browser.find_element(By.CSS_SELECTOR, "button.authorize").click()
+    wait(browser, lambda d: d.find_elements(By.ID, "auth-bearer-value"))[0].send_keys(API_KEY)
+    modal_buttons = browser.find_elements(By.CSS_SELECTOR, ".modal-ux button")
+    next(b for b in modal_buttons if b.text == "Authorize").click()
+    next(b for b in browser.find_elements(By.CSS_SELECTOR, ".modal-ux button") if b.text == "Close").click()
+    assert execute() == "200"
     shots.save(browser, "api-docs")
 
 

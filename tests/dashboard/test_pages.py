@@ -317,6 +317,16 @@ def test_the_api_schema_is_unchanged_by_the_dashboard(open_client: TestClient) -
     assert all(p.startswith("/v1/") or p in {"/healthz", "/readyz", "/metrics"} for p in paths), sorted(paths)
 
 
+def test_the_api_key_is_optional_security_for_the_whole_api(open_client: TestClient) -> None:
+    """/docs can send a key (an Authorize button); a keyless service and the client's plain Client need none:
+    no operation declares security of its own, and the top level allows none at all."""
+    schema = open_client.get("/openapi.json").json()
+    assert schema["components"]["securitySchemes"]["apiKey"]["scheme"] == "bearer"
+    assert schema["security"] == [{}, {"apiKey": []}]
+    operations = [op for path in schema["paths"].values() for op in path.values()]
+    assert operations and not any("security" in op for op in operations)
+
+
 def test_the_api_still_takes_only_json(open_client: TestClient) -> None:
     r = open_client.post("/v1/jobs", data={"battery": "pb"})
     assert r.status_code == 415
