@@ -106,7 +106,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     evaluations = evaluate_router(registry)
     if evaluations is not None:
         app.include_router(evaluations)
-    install_dashboard(app, registry)
+    install_dashboard(app, registry, settings.data_dir)
     _complete_schema(app)
     return app
 

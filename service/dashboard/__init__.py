@@ -17,20 +17,20 @@ from fastapi.responses import HTMLResponse, RedirectResponse
 from fastapi.staticfiles import StaticFiles
 
 from service.dashboard.render import PageError, Pages
-from service.dashboard.session import CsrfTokens, LoginRequired, login_url
+from service.dashboard.session import CsrfTokens, LoginRequired, login_url, secret_key
 from service.kinds import KindRegistry
 
 STATIC_DIR = Path(__file__).parent / "static"
 
 
-def install(app: FastAPI, registry: KindRegistry) -> None:
+def install(app: FastAPI, registry: KindRegistry, data_dir: Path) -> None:
     """Add the dashboard's routes, its static files at /static and its HTML error pages to `app`."""
     from service.dashboard.compare import compare_pages
     from service.dashboard.jobs import jobs_pages
     from service.dashboard.login import login_pages
     from service.dashboard.sweeps import sweeps_pages
 
-    pages = Pages(CsrfTokens())
+    pages = Pages(CsrfTokens(secret_key(data_dir)))
     app.include_router(login_pages(pages))
     app.include_router(jobs_pages(pages, registry))
     app.include_router(sweeps_pages(pages))

@@ -6,8 +6,9 @@ for the browser session, never readable by page scripts. The cookie holds the ke
 keeps hashes), so rotating a key in the service's configuration logs its browsers out. Without API keys the
 service has the single tenant `local` and the dashboard asks for nothing.
 
-Every form POST carries a CSRF token: an HMAC, under a secret drawn when the app is built, of the tenant and
-the cookie. Another site can make a browser send the cookie (SameSite aside) but cannot read the token.
+Every form POST carries a CSRF token: an HMAC, under the service's secret (`secret_key`: a random key kept in
+`data_dir`, so restarts and several processes sharing the directory agree), of the tenant and the cookie.
+Another site can make a browser send the cookie (SameSite aside) but cannot read the token.
 Every dashboard POST, /login and /logout included, must also come from this site as the browser tells it
 (`Sec-Fetch-Site`, `Origin`): that stops another site signing a browser into the attacker's tenant.
 """
@@ -16,7 +17,9 @@ from __future__ import annotations
 
 import hashlib
 import hmac
+import os
 import secrets
+from pathlib import Path
 from typing import Annotated
 from urllib.parse import quote, urlsplit
 
@@ -83,8 +86,33 @@ def posted_from_this_site(request: Request) -> bool:
     return origin != "null" and urlsplit(origin).netloc == request.headers.get("host", "")
 
 
+SECRET_FILE = "dashboard-secret.key"
+
+
+def secret_key(data_dir: Path) -> bytes:
+    """The dashboard's signing key: read from `data_dir`, or drawn and written there (owner-only) on first
+    use. Written to a temporary name and renamed without replacing, so concurrent first starts agree."""
+    path = data_dir / SECRET_FILE
+    if not path.exists():
+        data_dir.mkdir(parents=True, exist_ok=True)
+        tmp = data_dir / f".{SECRET_FILE}.{secrets.token_hex(8)}"
+        tmp.write_bytes(secrets.token_bytes(32))
+        tmp.chmod(0o600)
+        try:
+            os.link(tmp, path)  # fails if another process won the race: then its key is the key
+        except FileExistsError:
+            pass
+        finally:
+            tmp.unlink()
+    key = path.read_bytes()
+    if len(key) < 32:
+        raise ValueError(f"{path}: the dashboard secret must be at least 32 bytes; delete it to draw a new "
+                         "one")
+    return key
+
+
 class CsrfTokens:
-    """Issue and check the forms' CSRF tokens (one secret per app; a restart asks to submit again)."""
+    """Issue and check the forms' CSRF tokens under `secret` (a fresh random one when none is given)."""
 
     def __init__(self, secret: bytes | None = None) -> None:
         self._secret = secret or secrets.token_bytes(32)
