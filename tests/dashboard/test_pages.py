@@ -365,3 +365,19 @@ def test_without_keys_a_dns_rebound_host_is_refused(open_client: TestClient, hos
 def test_with_keys_any_host_is_served(client: TestClient) -> None:
     r = client.get("/v1/jobs", headers={"Host": "truck-atc.example.org", "Authorization": f"Bearer {ALICE}"})
     assert r.status_code == 200
+
+
+def test_a_form_opened_before_a_restart_still_submits(tmp_path: Path) -> None:
+    """The CSRF key lives in data_dir (owner-only), so a restarted service, or a second process on the same
+    directory, accepts the forms the first one issued; a service on another directory does not."""
+    settings = make_settings(tmp_path, runner_enabled=False, job_kinds=KINDS, default_kind="truck")
+    with TestClient(create_app(settings)) as first:
+        tokens = form_tokens(first.get("/jobs/new").text)
+    with TestClient(create_app(settings)) as second:
+        r = second.post("/jobs/new", data={**tokens, "battery": "pb"}, follow_redirects=False)
+        assert r.status_code == 303
+    key = tmp_path / "dashboard-secret.key"
+    assert key.stat().st_mode & 0o077 == 0 and len(key.read_bytes()) == 32
+    other = make_settings(tmp_path / "elsewhere", runner_enabled=False, job_kinds=KINDS, default_kind="truck")
+    with TestClient(create_app(other)) as third:
+        assert third.post("/jobs/new", data={**tokens, "battery": "pb"}).status_code == 403
