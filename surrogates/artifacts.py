@@ -31,8 +31,8 @@ class EngineModelMismatchWarning(UserWarning):
     """The surrogate was trained on a different version of the engine model than the one installed."""
 
 
-def current_engine_model_version() -> str | None:
-    """The installed engine model's version (`ENGINE_MODEL_VERSION`, else a hash of its sources)."""
+def current_engine_model_version() -> str:
+    """The installed engine model's version, `models.engine.ENGINE_MODEL_VERSION`."""
     from surrogates.engine_data import engine_model_version
 
     return engine_model_version()

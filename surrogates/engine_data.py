@@ -8,42 +8,17 @@ by broadcasting, so one call evaluates all speeds x fractions x timings of a des
 
 from __future__ import annotations
 
-import hashlib
-from pathlib import Path
-
 import numpy as np
 
 from surrogates.map_grid import FractionGrid
 from surrogates.space import TABLE_1
 
-RPM_RAD_S = 2.0 * np.pi / 60.0
-# Fallback speed grid when the engine model does not publish one: 800-2300 rpm in 100 rpm steps; covers
-# the FC_CI330 map's 1200-2100 rpm (ADVISOR, the paper's 12.7 l baseline) and Table 1's wastegate points
-# up to 2250 rpm.
-FALLBACK_SPEED_GRID_RAD_S = np.arange(800.0, 2301.0, 100.0) * RPM_RAD_S
-TIMING_SWEEP_DEG = tuple(float(t) for t in range(335, 356))  # seed 002 section 3.1, 1-degree steps
-
-
-def engine_source_hash() -> str:
-    """SHA-256 (first 16 hex digits) of the engine model's Python sources, in path order."""
-    import models.engine as engine
-
-    h = hashlib.sha256()
-    root = Path(engine.__file__).resolve().parent
-    for p in sorted(root.rglob("*.py")):
-        h.update(p.relative_to(root).as_posix().encode())
-        h.update(p.read_bytes())
-    return "src-" + h.hexdigest()[:16]
-
 
 def engine_model_version() -> str:
-    """`models.engine.ENGINE_MODEL_VERSION` when the model publishes one, else its source hash."""
-    import models.engine as engine
+    """`models.engine.ENGINE_MODEL_VERSION` (a hash of the engine model's sources and constants)."""
+    from models.engine import ENGINE_MODEL_VERSION
 
-    version = getattr(engine, "ENGINE_MODEL_VERSION", None)
-    if version is None and callable(getattr(engine, "engine_model_version", None)):
-        version = engine.engine_model_version()
-    return engine_source_hash() if version is None else str(version)
+    return ENGINE_MODEL_VERSION
 
 
 def _design(x: np.ndarray):
@@ -85,10 +60,9 @@ class EngineModelSimulator:
         return engine_model_version()
 
     def default_speed_grid_rad_s(self) -> np.ndarray:
-        import models.engine as engine
+        from models.engine import DEFAULT_SPEED_GRID_RAD_S
 
-        grid = getattr(engine, "DEFAULT_SPEED_GRID_RAD_S", None)
-        return np.asarray(FALLBACK_SPEED_GRID_RAD_S if grid is None else grid, dtype=float)
+        return DEFAULT_SPEED_GRID_RAD_S
 
     def max_fuel(self, x: np.ndarray, speed_rad_s: np.ndarray) -> np.ndarray:
         from models.engine.operating import max_fuelling_curve
@@ -108,6 +82,5 @@ class EngineModelSimulator:
         mf = self.max_fuel(x, w)
         fuel = grid.fuel_mg_per_stroke(mf)
         torque, _ = optimised_torque(design, np.broadcast_to(w[:, None], fuel.shape), fuel,
-                                     max_fuel_mg_per_stroke=np.broadcast_to(mf[:, None], fuel.shape),
-                                     timings_deg=TIMING_SWEEP_DEG)
+                                     max_fuel_mg_per_stroke=np.broadcast_to(mf[:, None], fuel.shape))
         return mf, np.asarray(torque, dtype=float)

@@ -72,6 +72,20 @@ def design_vector(design, names: tuple[str, ...] = TABLE_1.names, *, required: t
                      f"got shape {x.shape}")
 
 
+def target_scale_factors(X: np.ndarray, speed_rad_s: np.ndarray, scaling: str) -> np.ndarray:
+    """Per design (rows of X, TABLE_1 order) x speed factor dividing both network targets.
+
+    "displacement": 1; "charge_density": the full-load charge density ratio p_im / T_im
+    (`engine_data.charge_density_ratio`). Training and prediction both scale through this function.
+    """
+    X = np.atleast_2d(np.asarray(X, dtype=float))
+    if scaling == "displacement":
+        return np.ones((X.shape[0], np.asarray(speed_rad_s).size))
+    from surrogates.engine_data import charge_density_ratio
+
+    return charge_density_ratio(X, speed_rad_s)
+
+
 def bmep_pa(torque_nm: np.ndarray, displacement_m3: np.ndarray | float) -> np.ndarray:
     """Brake mean effective pressure [Pa] of a four-stroke engine from brake torque."""
     return FOUR_PI * np.asarray(torque_nm) / np.asarray(displacement_m3)
@@ -157,14 +171,7 @@ class EngineSurrogate:
 
     def target_scale(self, X: np.ndarray) -> np.ndarray:
         """Per design x speed factor dividing both targets: 1, or the charge density ratio p_im / T_im."""
-        X = np.atleast_2d(np.asarray(X, dtype=float))
-        if self.target_scaling == "displacement":
-            return np.ones((X.shape[0], self.grid.speed_rad_s.size))
-        from surrogates.engine_data import charge_density_ratio
-
-        full = np.empty((X.shape[0], self.space.dim))
-        full[:] = X
-        return charge_density_ratio(full, self.grid.speed_rad_s)
+        return target_scale_factors(X, self.grid.speed_rad_s, self.target_scaling)
 
     def predict_map(self, design, *, out_of_range: Literal["raise", "warn", "ignore"] = "raise",
                     n_fuel: int | None = None) -> EngineMap:

@@ -24,7 +24,7 @@ from sklearn.exceptions import ConvergenceWarning
 
 from surrogates.cv import CVReport, cv_report, out_of_fold_predictions
 from surrogates.doe import latin_hypercube
-from surrogates.engine_surrogate import EngineSurrogate, bmep_pa, fuel_density_kg_m3
+from surrogates.engine_surrogate import EngineSurrogate, bmep_pa, fuel_density_kg_m3, target_scale_factors
 from surrogates.map_grid import FractionGrid
 from surrogates.progress import ProgressBar
 from surrogates.rbf import RBFNetwork
@@ -197,25 +197,17 @@ def _columns(space: DesignSpace, names: tuple[str, ...]) -> np.ndarray:
     return np.array([space.index(n) for n in names])
 
 
-def _scale(x: np.ndarray, speed: np.ndarray, scaling: str) -> np.ndarray:
-    if scaling == "displacement":
-        return np.ones((x.shape[0], speed.size))
-    from surrogates.engine_data import charge_density_ratio
-
-    return charge_density_ratio(x, speed)
-
-
 def map_targets(data: TrainingData, n_cylinders: int = 6, scaling: str = "displacement") -> np.ndarray:
     """Map-network target: bmep [Pa] (/ charge density ratio) on the fraction grid, one row per sample."""
     disp = data.x_map[:, TABLE_1.index("displacement_m3")]
-    s = _scale(data.x_map, data.grid.speed_rad_s, scaling)
+    s = target_scale_factors(data.x_map, data.grid.speed_rad_s, scaling)
     return (bmep_pa(data.torque, disp[:, None, None]) / s[:, :, None]).reshape(len(disp), -1)
 
 
 def fuel_targets(data: TrainingData, n_cylinders: int = 6, scaling: str = "displacement") -> np.ndarray:
     """Fuelling-network target: max fuel per cycle over one cylinder's swept volume [kg/m^3] (/ ratio)."""
     disp = data.x_fuel[:, TABLE_1.index("displacement_m3")]
-    s = _scale(data.x_fuel, data.grid.speed_rad_s, scaling)
+    s = target_scale_factors(data.x_fuel, data.grid.speed_rad_s, scaling)
     return fuel_density_kg_m3(data.max_fuel, disp[:, None], n_cylinders) / s
 
 
