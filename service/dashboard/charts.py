@@ -201,6 +201,24 @@ def _tick_label(v: float, log: bool) -> str:
 # line chart
 
 
+def _y_ticks(ticks: list[tuple[float, str]], ml: float, pw: float) -> tuple[list[str], list[str]]:
+    """Horizontal grid lines (to go inside the grid group) and the `y-ticks` label group, for ticks given
+    as (pixel y, label): the y axis that the line and bar charts share."""
+    grid = [f'<line x1="{_f(ml)}" y1="{_f(y)}" x2="{_f(ml + pw)}" y2="{_f(y)}"/>' for y, _ in ticks]
+    labels = [f'<text x="{_f(ml - 5)}" y="{_f(y + 4)}">{_esc(text)}</text>' for y, text in ticks]
+    return grid, ['<g class="y-ticks" text-anchor="end">', *labels, "</g>"]
+
+
+def _frame(ml: float, mt: float, pw: float, ph: float) -> str:
+    return (f'<rect class="frame" x="{_f(ml)}" y="{_f(mt)}" width="{_f(pw)}" height="{_f(ph)}" '
+            'fill="none" stroke="#999999"/>')
+
+
+def _y_label(text: str, mt: float, ph: float) -> str:
+    return (f'<text class="y-label" transform="translate(12 {_f(mt + ph / 2)}) rotate(-90)" '
+            f'text-anchor="middle">{_esc(text)}</text>')
+
+
 def line_chart_svg(
     series: Sequence[Series],
     *,
@@ -267,24 +285,15 @@ def line_chart_svg(
         x = float(px(np.array(v)))
         grid.append(f'<line x1="{_f(x)}" y1="{_f(mt)}" x2="{_f(x)}" y2="{_f(mt + ph)}"/>')
         labels.append(f'<text x="{_f(x)}" y="{_f(mt + ph + 15)}">{_esc(_tick_label(v, False))}</text>')
-    labels += ["</g>", '<g class="y-ticks" text-anchor="end">']
-    for v, text in zip(yt, ylabels, strict=True):
-        y = float(py(np.array(v)))
-        grid.append(f'<line x1="{_f(ml)}" y1="{_f(y)}" x2="{_f(ml + pw)}" y2="{_f(y)}"/>')
-        labels.append(f'<text x="{_f(ml - 5)}" y="{_f(y + 4)}">{_esc(text)}</text>')
-    parts += [*grid, "</g>", *labels, "</g>"]
-    parts.append(
-        f'<rect class="frame" x="{_f(ml)}" y="{_f(mt)}" width="{_f(pw)}" height="{_f(ph)}" '
-        'fill="none" stroke="#999999"/>'
-    )
+    labels += ["</g>"]
+    y_at = [(float(py(np.array(v))), t) for v, t in zip(yt, ylabels, strict=True)]
+    y_grid, y_labels = _y_ticks(y_at, ml, pw)
+    parts += [*grid, *y_grid, "</g>", *labels, *y_labels, _frame(ml, mt, pw, ph)]
     parts.append(
         f'<text class="x-label" x="{_f(ml + pw / 2)}" y="{_f(height - 6)}" '
         f'text-anchor="middle">{_esc(x_label)}</text>'
     )
-    parts.append(
-        f'<text class="y-label" transform="translate(12 {_f(mt + ph / 2)}) rotate(-90)" '
-        f'text-anchor="middle">{_esc(y_label)}</text>'
-    )
+    parts.append(_y_label(y_label, mt, ph))
 
     for s, color, x, y in kept:
         if not len(x):
@@ -524,20 +533,9 @@ def grouped_bar_svg(
         desc += f" Dashed reference line at {_num(ref)}{named}."
     parts = _open(cid, title, desc, width, height)
 
-    grid, labels = ['<g class="grid" stroke="#e6e6e6">'], ['<g class="y-ticks" text-anchor="end">']
-    for v, text in zip(yt, ylabels, strict=True):
-        y = py(v)
-        grid.append(f'<line x1="{_f(ml)}" y1="{_f(y)}" x2="{_f(ml + pw)}" y2="{_f(y)}"/>')
-        labels.append(f'<text x="{_f(ml - 5)}" y="{_f(y + 4)}">{_esc(text)}</text>')
-    parts += [*grid, "</g>", *labels, "</g>"]
-    parts.append(
-        f'<rect class="frame" x="{_f(ml)}" y="{_f(mt)}" width="{_f(pw)}" height="{_f(ph)}" '
-        'fill="none" stroke="#999999"/>'
-    )
-    parts.append(
-        f'<text class="y-label" transform="translate(12 {_f(mt + ph / 2)}) rotate(-90)" '
-        f'text-anchor="middle">{_esc(y_label)}</text>'
-    )
+    y_grid, y_labels = _y_ticks([(py(v), t) for v, t in zip(yt, ylabels, strict=True)], ml, pw)
+    parts += ['<g class="grid" stroke="#e6e6e6">', *y_grid, "</g>", *y_labels, _frame(ml, mt, pw, ph),
+              _y_label(y_label, mt, ph)]
 
     parts.append('<g class="x-ticks">')
     for i, text in enumerate(gl):

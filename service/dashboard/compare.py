@@ -10,6 +10,7 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Query, Request
 from fastapi.responses import HTMLResponse, Response
 
+from casestudy.result import VehicleDesignOut
 from service import store
 from service.dashboard import charts
 from service.dashboard.render import PageError, Pages, svg
@@ -24,23 +25,14 @@ FIGURE_19 = (  # seed 002 Figure 19: the attributes with targets or bounds, norm
     ("speed_degradation_pct", "speed degradation (≤ 1)"),
     ("max_speed_grade_2pct_gcvw_mph", "2 % grade speed (≥ 1)"),
 )
-DESIGN_ROWS = (  # (section, key, label)
-    ("vehicle", "battery_ah", "battery_ah"), ("vehicle", "n_modules", "n_modules"),
-    ("vehicle", "soc_min", "soc_min"), ("vehicle", "soc_max", "soc_max"),
-    ("vehicle", "charging_point", "charging_point"), ("vehicle", "motor_gear_ratio", "motor_gear_ratio"),
-    ("vehicle", "motor_torque_scale", "motor_torque_scale"),
-    ("vehicle", "generator_gear_ratio", "generator_gear_ratio"),
-    ("vehicle", "front_stiffness_n_m", "front_stiffness_n_m"),
-    ("vehicle", "front_damping_n_s_m", "front_damping_n_s_m"),
-    ("vehicle", "rear_stiffness_n_m", "rear_stiffness_n_m"),
-    ("vehicle", "rear_damping_n_s_m", "rear_damping_n_s_m"),
-    ("engine", "displacement_l", "engine displacement_l"),
-    ("engine", "compression_ratio", "engine compression_ratio"),
-    ("engine", "max_boost_atm", "engine max_boost_atm"), ("engine", "wastegate_rpm", "engine wastegate_rpm"),
-    ("engine", "injection_timing_deg", "engine injection_timing_deg"),
-    ("", "inconsistency", "relative inconsistency"), ("", "iterations", "ATC iterations"),
-    ("", "seconds", "run time [s]"),
+VEHICLE_ROWS = tuple(  # Table 4: the vehicle design's numbers, as the result model lists them
+    name for name, field in VehicleDesignOut.model_fields.items() if field.annotation in (int, float)
 )
+ENGINE_ROWS = (
+    "displacement_l", "compression_ratio", "max_boost_atm", "wastegate_rpm", "injection_timing_deg"
+)
+RUN_ROWS = (("inconsistency", "relative inconsistency"), ("iterations", "ATC iterations"),
+            ("seconds", "run time [s]"))
 
 
 @dataclass(frozen=True)
@@ -83,10 +75,9 @@ def figure_19(columns: list[Compared]) -> str:
 
 
 def design_rows(columns: list[Compared]) -> list[tuple[str, list[Any]]]:
-    rows = []
-    for section, key, label in DESIGN_ROWS:
-        values = [(c.result.get(section, {}) if section else c.result).get(key) for c in columns]
-        rows.append((label, values))
+    rows = [(key, [c.result["vehicle"].get(key) for c in columns]) for key in VEHICLE_ROWS]
+    rows += [(f"engine {key}", [c.result["engine"].get(key) for c in columns]) for key in ENGINE_ROWS]
+    rows += [(label, [c.result.get(key) for c in columns]) for key, label in RUN_ROWS]
     return rows
 
 

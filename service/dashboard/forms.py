@@ -12,12 +12,8 @@ import json
 import re
 from dataclasses import dataclass
 from typing import Any
-from urllib.parse import parse_qsl
-
-from fastapi import Request
 
 from casestudy.spec import CaseRequest
-from service.dashboard.render import PageError
 from service.kinds import JobKind, JobSpec
 from service.problems import ProblemError
 from service.requests import check_budget, validate_spec
@@ -74,14 +70,6 @@ def default_values(fields: tuple[FormField, ...]) -> dict[str, str]:
             value = value[part]
         values[f.name] = str(value)
     return values
-
-
-async def read_form(request: Request) -> dict[str, str]:
-    """An urlencoded form body as a dict (the last value of a repeated name wins)."""
-    media = request.headers.get("content-type", "").split(";", 1)[0].strip().lower()
-    if media != "application/x-www-form-urlencoded":
-        raise PageError(415, "The form must be posted as application/x-www-form-urlencoded.")
-    return dict(parse_qsl((await request.body()).decode("utf-8", "replace"), keep_blank_values=True))
 
 
 def _typed(field: FormField, raw: str) -> Any:

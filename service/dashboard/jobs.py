@@ -11,15 +11,13 @@ from fastapi.responses import FileResponse, HTMLResponse, RedirectResponse, Resp
 
 from service import store
 from service.dashboard import charts, forms, views
-from service.dashboard.render import PageError, Pages, svg
+from service.dashboard.render import PAGE_SIZE, PageError, Pages, page_of, page_start, svg
 from service.dashboard.session import Viewer
 from service.deps import State
 from service.kinds import KindRegistry
-from service.routes.common import decode_page_token, encode_page_token
 from service.routes.jobs import SSE_MEDIA_TYPE, event_stream
 from service.schemas import JobState
 
-PAGE_SIZE = 25
 MAX_CHART_EVENTS = 5000
 TRUCK_KIND = "truck"
 
@@ -69,15 +67,10 @@ def jobs_pages(pages: Pages, registry: KindRegistry) -> APIRouter:
         if job_state and job_state not in {s.value for s in JobState}:
             raise PageError(400, f"state: must be one of {[s.value for s in JobState]} or empty (all), "
                                  f"got {job_state!r}")
-        try:
-            after = decode_page_token(page_token)
-        except Exception as exc:  # the API's ProblemError; here an HTML page
-            raise PageError(400, "page_token: not a token this dashboard gave") from exc
-        rows = store.list_jobs(state.db, viewer, states=[job_state] if job_state else [], after=after,
-                               limit=PAGE_SIZE + 1)
-        next_token = (encode_page_token(rows[PAGE_SIZE - 1].created_at, rows[PAGE_SIZE - 1].id)
-                      if len(rows) > PAGE_SIZE else None)
-        context = {"rows": [views.job_row(r) for r in rows[:PAGE_SIZE]], "job_state": job_state,
+        rows, next_token = page_of(store.list_jobs(
+            state.db, viewer, states=[job_state] if job_state else [], after=page_start(page_token),
+            limit=PAGE_SIZE + 1))
+        context = {"rows": [views.job_row(r) for r in rows], "job_state": job_state,
                    "page_token": page_token,
                    "states": [s.value for s in JobState], "next_token": next_token,
                    "can_submit": bool(form_fields)}
@@ -98,8 +91,7 @@ def jobs_pages(pages: Pages, registry: KindRegistry) -> APIRouter:
 
     @router.post("/jobs/new", response_class=HTMLResponse)
     async def submit_job(request: Request, state: State, viewer: Viewer) -> Response:
-        posted = await forms.read_form(request)
-        pages.check_csrf(request, viewer, posted.get("csrf_token"))
+        posted = await pages.posted_form(request, viewer)
         if not form_fields:
             raise PageError(404, "This service has no truck job kind, so there is no submit form.")
         body = forms.job_body(form_fields, posted, TRUCK_KIND)
@@ -145,8 +137,7 @@ def jobs_pages(pages: Pages, registry: KindRegistry) -> APIRouter:
 
     @router.post("/jobs/{job_id}/cancel")
     async def cancel_job(request: Request, state: State, viewer: Viewer, job_id: str) -> Response:
-        posted = await forms.read_form(request)
-        pages.check_csrf(request, viewer, posted.get("csrf_token"))
+        await pages.posted_form(request, viewer)
         if store.cancel_job(state.db, viewer, job_id) is None:
             raise PageError(404, f"There is no job {job_id}.")
         return RedirectResponse(f"/jobs/{job_id}", status_code=303)
@@ -160,8 +151,7 @@ def jobs_pages(pages: Pages, registry: KindRegistry) -> APIRouter:
 
     @router.post("/jobs/{job_id}/delete")
     async def delete_job(request: Request, state: State, viewer: Viewer, job_id: str) -> Response:
-        posted = await forms.read_form(request)
-        pages.check_csrf(request, viewer, posted.get("csrf_token"))
+        await pages.posted_form(request, viewer)
         try:
             deleted = store.delete_job(state.db, viewer, job_id, state.settings.plots_dir)
         except store.NotFinished as exc:

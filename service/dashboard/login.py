@@ -6,8 +6,7 @@ from fastapi import APIRouter, Request
 from fastapi.responses import HTMLResponse, RedirectResponse, Response
 
 from service.auth import tenant_for
-from service.dashboard.forms import read_form
-from service.dashboard.render import Pages
+from service.dashboard.render import Pages, read_form
 from service.dashboard.session import COOKIE_NAME, safe_next
 from service.deps import State
 

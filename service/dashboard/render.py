@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
+from urllib.parse import parse_qsl
 
 from fastapi import Request
 from fastapi.responses import HTMLResponse
@@ -12,6 +14,7 @@ from markupsafe import Markup
 
 from service.dashboard import views
 from service.dashboard.session import CsrfTokens, posted_from_this_site, tenant_of_request
+from service.routes.common import decode_page_token, encode_page_token
 
 TEMPLATES_DIR = Path(__file__).parent / "templates"
 
@@ -65,6 +68,39 @@ class Pages:
         if not self.csrf.valid(tenant, request, token):
             raise PageError(403, "This form has expired or did not come from this dashboard: reload the page "
                                  "and submit it again.")
+
+    async def posted_form(self, request: Request, tenant: str) -> dict[str, str]:
+        """The body of one of the dashboard's own forms, after its origin and CSRF token are checked."""
+        form = await read_form(request)
+        self.check_csrf(request, tenant, form.get("csrf_token"))
+        return form
+
+
+async def read_form(request: Request) -> dict[str, str]:
+    """An urlencoded form body as a dict (the last value of a repeated name wins)."""
+    media = request.headers.get("content-type", "").split(";", 1)[0].strip().lower()
+    if media != "application/x-www-form-urlencoded":
+        raise PageError(415, "The form must be posted as application/x-www-form-urlencoded.")
+    return dict(parse_qsl((await request.body()).decode("utf-8", "replace"), keep_blank_values=True))
+
+
+PAGE_SIZE = 25
+
+
+def page_start(page_token: str | None) -> Any:
+    """The API's page token decoded, or a 400 page naming `page_token`."""
+    try:
+        return decode_page_token(page_token)
+    except Exception as exc:  # the API's ProblemError; here an HTML page
+        raise PageError(400, "page_token: not a token this dashboard gave") from exc
+
+
+def page_of(rows: Sequence[Any]) -> tuple[list[Any], str | None]:
+    """The first PAGE_SIZE of `rows` (fetched with limit PAGE_SIZE + 1) and the token of the next page."""
+    if len(rows) <= PAGE_SIZE:
+        return list(rows), None
+    last = rows[PAGE_SIZE - 1]
+    return list(rows[:PAGE_SIZE]), encode_page_token(last.created_at, last.id)
 
 
 def svg(markup: str) -> Markup:

@@ -13,14 +13,12 @@ from fastapi.responses import HTMLResponse, Response
 from service import store
 from service.dashboard import charts, views
 from service.dashboard.compare import MAX_COMPARED
-from service.dashboard.render import PageError, Pages, svg
+from service.dashboard.render import PAGE_SIZE, PageError, Pages, page_of, page_start, svg
 from service.dashboard.session import Viewer
 from service.deps import State
-from service.routes.common import decode_page_token, encode_page_token
 from service.routes.sweeps import sweep_out
 from service.schemas import FINISHED_STATES
 
-PAGE_SIZE = 25
 PREFERRED_METRICS = ("fuel_economy_mpg", "absorbed_power_w", "speed_degradation_pct", "inconsistency")
 
 
@@ -65,14 +63,8 @@ def sweeps_pages(pages: Pages) -> APIRouter:
     @router.get("/sweeps", response_class=HTMLResponse)
     def sweep_list(request: Request, state: State, viewer: Viewer,
                    page_token: Annotated[str | None, Query(max_length=400)] = None) -> Response:
-        try:
-            after = decode_page_token(page_token)
-        except Exception as exc:  # the API's ProblemError; here an HTML page
-            raise PageError(400, "page_token: not a token this dashboard gave") from exc
-        rows = store.list_sweeps(state.db, viewer, after=after, limit=PAGE_SIZE + 1)
-        next_token = (encode_page_token(rows[PAGE_SIZE - 1].created_at, rows[PAGE_SIZE - 1].id)
-                      if len(rows) > PAGE_SIZE else None)
-        shown = rows[:PAGE_SIZE]
+        shown, next_token = page_of(store.list_sweeps(state.db, viewer, after=page_start(page_token),
+                                                      limit=PAGE_SIZE + 1))
         counts = store.sweep_job_counts(state.db, [s.id for s in shown])
         sweeps = [SweepLine.of(s, counts[s.id]) for s in shown]
         context = {"sweeps": sweeps, "next_token": next_token}

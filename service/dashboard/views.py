@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from datetime import UTC, datetime
 from typing import Any
 
-from service.schemas import ACTIVE_STATES, FINISHED_STATES, JobState
+from service.schemas import FINISHED_STATES, JobState
 
 TARGET_UNITS = (("fuel_economy_mpg", "mpg"), ("absorbed_power_w", "W"), ("speed_degradation_pct", "%"))
 
@@ -96,7 +96,7 @@ def job_row(job: Any, now: datetime | None = None) -> JobRow:
         id=job.id,
         kind=job.kind,
         state=str(job.state),
-        active=job.state in ACTIVE_STATES or job.state == JobState.queued,
+        active=job.state not in FINISHED_STATES,
         comparable=job.state == JobState.succeeded and job.kind == "truck",
         battery=str(job.spec.get("battery", "")),
         targets=targets_summary(job.spec),
