@@ -33,7 +33,7 @@ def run(n: int = 20_000, match_cases: bool = True) -> dict[str, float]:
     fast = DEFAULT_PARAMETERS.fast_args()
     lim = DEFAULT_PARAMETERS.limits.kernel_args(DEFAULT_PARAMETERS.gas_volume_m3)
     problem = _Problem(2.08e5, 12326.0, w, DEFAULT_PARAMETERS)
-    u = (g.to_array() - problem.physical(0.0)) / (problem.physical(1.0) - problem.physical(0.0))
+    u = problem.unit(g)
     figures = {
         "evaluate_fast_us": _per_call_us(lambda: kernel.evaluate_fast(*x, w, *fast), n),
         "validity_us": _per_call_us(lambda: kernel.violation(*x, *lim), n),

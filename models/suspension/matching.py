@@ -48,6 +48,11 @@ class _Problem:
     def physical(u: np.ndarray) -> np.ndarray:
         return _LO + _SPAN * np.asarray(u, dtype=float)
 
+    @staticmethod
+    def unit(geometry: SuspensionGeometry) -> np.ndarray:
+        """A geometry's point on the unit box (the inverse of `physical`)."""
+        return (geometry.to_array() - _LO) / _SPAN
+
     def kc(self, u: np.ndarray) -> tuple[float, float]:
         x = self.physical(u)
         self.nfev += 1
@@ -136,6 +141,9 @@ def match(stiffness_n_m: float, damping_n_s_m: float, axle: str = "front", load:
         raise ValueError(f"axle must be 'front' or 'rear', got {axle!r}")
     if max_oil_pressure_pa is not None and not max_oil_pressure_pa > 0.0:
         raise ValueError(f"max_oil_pressure_pa must be > 0 (or None), got {max_oil_pressure_pa!r}")
+    for name, value in (("x0", x0), ("prefer", prefer)):
+        if value is not None and not isinstance(value, SuspensionGeometry):
+            raise ValueError(f"{name} must be a SuspensionGeometry, got {type(value).__name__}")
     problem = _Problem(stiffness_n_m, damping_n_s_m, resolve_load(axle, load, split), parameters,
                        math.inf if max_oil_pressure_pa is None else float(max_oil_pressure_pa))
     stop = math.log1p(tol) ** 2  # objective below which both relative errors are under tol
@@ -154,9 +162,7 @@ def match(stiffness_n_m: float, damping_n_s_m: float, axle: str = "front", load:
 
     direct_fun = math.nan
     if x0 is not None:
-        if not isinstance(x0, SuspensionGeometry):
-            raise ValueError(f"x0 must be a SuspensionGeometry, got {type(x0).__name__}")
-        polish(np.clip((x0.to_array() - _LO) / _SPAN, 0.0, 1.0))
+        polish(np.clip(problem.unit(x0), 0.0, 1.0))
     if best_f > stop:
         d = direct(problem.penalised, [(0.0, 1.0)] * len(BOUNDS), maxfun=budget, maxiter=100_000,
                    locally_biased=True, f_min=0.0, f_min_rtol=1e-12, vol_tol=1e-30, len_tol=1e-9)
@@ -174,14 +180,12 @@ def match(stiffness_n_m: float, damping_n_s_m: float, axle: str = "front", load:
             continue
         polish(u0)
 
-    if prefer is not None:
-        if not isinstance(prefer, SuspensionGeometry):
-            raise ValueError(f"prefer must be a SuspensionGeometry, got {type(prefer).__name__}")
-        if best_f <= stop:
-            u = _nearest(problem, best_u, (prefer.to_array() - _LO) / _SPAN)
-            if problem.penalised(u) <= stop:
-                best_u, best_f = u, problem.penalised(u)
-                runs += 1
+    if prefer is not None and best_f <= stop:
+        u = _nearest(problem, best_u, problem.unit(prefer))
+        f = problem.penalised(u)
+        if f <= stop:
+            best_u, best_f = u, f
+            runs += 1
     geometry = SuspensionGeometry.from_array(problem.physical(best_u))
     valid = best_f < PENALTY
     response = evaluate(geometry, axle, load, parameters, split) if valid else None

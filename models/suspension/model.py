@@ -225,5 +225,5 @@ def evaluate(geometry: SuspensionGeometry, axle: str = "front", load: str | floa
         oil_pressure_pa=float(w / ratio / (math.pi * g.R_S**2)),
         bump_margin_m=float(bump),
         rebound_margin_m=float(rebound),
-        corner_frequency_hz=math.sqrt(max(k, 0.0) * data.G / w) / (2.0 * math.pi),
+        corner_frequency_hz=math.sqrt(k * data.G / w) / (2.0 * math.pi),
     )
