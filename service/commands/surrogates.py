@@ -66,7 +66,7 @@ def _load_simulator(spec: str | None):
 
 def _train(args: argparse.Namespace) -> int:
     from surrogates.artifacts import DEFAULT_ARTIFACT, save_surrogate
-    from surrogates.training import TrainingConfig, summary, train_surrogate
+    from surrogates.training import TrainingConfig, train_surrogate
 
     try:
         config = TrainingConfig(samples_map=args.samples_map, samples_fuel=args.samples_fuel,
@@ -78,12 +78,14 @@ def _train(args: argparse.Namespace) -> int:
     surrogate = train_surrogate(config, _load_simulator(args.simulator), progress=not args.quiet)
     out = DEFAULT_ARTIFACT if args.output is None else args.output
     npz, _ = save_surrogate(surrogate, out)
-    rep = {"artifact": str(npz.with_suffix("")), **_report_dict(surrogate.provenance, summary)}
+    rep = {"artifact": str(npz.with_suffix("")), **_report_dict(surrogate.provenance)}
     _print(rep, args.json)
     return 0
 
 
-def _report_dict(provenance: dict, summary) -> dict:
+def _report_dict(provenance: dict) -> dict:
+    from surrogates.training import summary
+
     return {"engine_model_version": provenance.get("engine_model_version"),
             "total_training_seconds": provenance.get("seconds", {}).get("total"),
             "networks": summary(provenance)}
@@ -91,7 +93,6 @@ def _report_dict(provenance: dict, summary) -> dict:
 
 def _report(args: argparse.Namespace) -> int:
     from surrogates.artifacts import DEFAULT_ARTIFACT, current_engine_model_version, read_metadata
-    from surrogates.training import summary
 
     path = DEFAULT_ARTIFACT if args.artifact is None else args.artifact
     try:
@@ -99,7 +100,7 @@ def _report(args: argparse.Namespace) -> int:
     except (OSError, ValueError) as exc:
         print(f"truck-atc surrogates report: {exc}", file=sys.stderr)
         return 2
-    rep = {"artifact": str(path), **_report_dict(meta["provenance"], summary)}
+    rep = {"artifact": str(path), **_report_dict(meta["provenance"])}
     current = current_engine_model_version()
     rep["installed_engine_model_version"] = current
     rep["engine_model_matches"] = current == rep["engine_model_version"]
