@@ -13,7 +13,7 @@ from pathlib import Path
 
 _HERE = Path(__file__).resolve().parent
 _DEPENDENCIES = ("interp.py", "battery.py", "motor.py", "power_management.py", "pgu.py", "longitudinal.py",
-                 "torque_converter.py", "gearbox.py")
+                 "torque_converter.py", "gearbox.py", "simulate.py")  # simulate: quasi_static's step helpers
 _DEPENDENTS = ("simulate", "performance", "pgu", "longitudinal", "quasi_static", "conventional",
                "torque_converter", "gearbox")
 

@@ -22,27 +22,7 @@ from models.vehicle.interp import interp_uniform
 from models.vehicle.longitudinal import N_WHEELS, road_loads, wheel_share, wheel_speed
 from models.vehicle.motor import motor_electric_power, motor_max_torque
 from models.vehicle.power_management import MODE_BRAKING, power_split
-from models.vehicle.simulate import (
-    E_AERO,
-    E_BAT_CHEM,
-    E_BAT_LOSS,
-    E_BAT_TERMINAL,
-    E_BEARING,
-    E_BRAKE,
-    E_ENGINE_LOSS,
-    E_FUEL,
-    E_GEN_LOSS,
-    E_GRADE,
-    E_MOTOR_LOSS,
-    E_MOTOR_MECH,
-    E_PGU_ELEC,
-    E_PGU_KE,
-    E_REGEN,
-    E_ROLL,
-    E_SLIP,
-    E_TRACTION,
-    N_ENERGY,
-)
+from models.vehicle.simulate import N_ENERGY, book_step, bus_balance, bus_limit, pgu_engine
 
 MISSED_FORCE_THRESHOLD_N = 10.0  # a step counts as missed when the shortfall exceeds this
 
@@ -132,15 +112,7 @@ def qs_kernel(
         p_pgu = p_cmd
         if mode == MODE_BRAKING and t_m > 0.0:
             t_m = 0.0
-        p_avail = p_pgu + p_dis
-        for _ in range(3):
-            pe = N_WHEELS * motor_electric_power(t_m, w_m, m_loss, m_par)
-            if pe > p_avail * (1.0 + 1e-6) and t_m > 0.0:
-                t_m *= max(p_avail, 0.0) / pe
-            elif pe < -p_chg * (1.0 + 1e-6) and t_m < 0.0:
-                t_m *= p_chg / (-pe)
-            else:
-                break
+        t_m, _bus_limited = bus_limit(t_m, w_m, p_pgu + p_dis, p_chg, N_WHEELS, m_loss, m_par)
         pe = N_WHEELS * motor_electric_power(t_m, w_m, m_loss, m_par)
         f_x = N_WHEELS * (t_m * gear - c_b * w_w) / r
         f_brake = 0.0
@@ -150,42 +122,31 @@ def qs_kernel(
         else:
             cap = N_WHEELS * (brake_c + brake_v * w_w) / r
             f_brake = min(f_x - f_req, cap)
-        p_bat = pe - p_pgu
-        if p_bat < -p_chg and p_pgu > 0.0:
-            p_pgu = max(pe + p_chg, 0.0)
-            p_bat = pe - p_pgu
+        p_pgu, p_bat = bus_balance(pe, p_pgu, p_chg)
         soc, _cur, _voc, _res, bat_loss, de_chem = battery_step(soc, p_bat, dt, b_tab, b_par)
-        w_e_new = interp_uniform(p_pgu, 0.0, dp, pgu_w) if p_pgu > 0.0 else 0.0
-        d_ke = 0.5 * j_pgu * (w_e_new * w_e_new - w_e * w_e)
-        p_mech = p_pgu / eta_g + d_ke / dt
-        fuel = 0.0
-        if p_pgu > 0.0:
-            pe_eq = max(p_mech, 0.0) * eta_g
-            if pe_eq <= p_pgu_max:
-                fuel = interp_uniform(pe_eq, 0.0, dp, pgu_f)
-            else:
-                fuel = pgu_f[-1] + (pe_eq - p_pgu_max) * (pgu_f[-1] - pgu_f[-2]) / dp
-        w_e = w_e_new
-        pm = N_WHEELS * t_m * gear * w_w
-        en[E_FUEL] += fuel * lhv * dt
-        en[E_ENGINE_LOSS] += fuel * lhv * dt - p_mech * dt
-        en[E_GEN_LOSS] += p_pgu * (1.0 / eta_g - 1.0) * dt
-        en[E_PGU_ELEC] += p_pgu * dt
-        en[E_PGU_KE] += d_ke
-        en[E_BAT_TERMINAL] += p_bat * dt
-        en[E_BAT_LOSS] += bat_loss * dt
-        en[E_BAT_CHEM] += -de_chem
-        en[E_MOTOR_LOSS] += (pe - pm) * dt
-        en[E_MOTOR_MECH] += pm * dt
-        en[E_BEARING] += N_WHEELS * c_b * w_w * w_w * dt
-        en[E_SLIP] += f_x * (r * w_w - v) * dt
-        en[E_BRAKE] += f_brake * dx
-        en[E_AERO] += f_aero * dx
-        en[E_ROLL] += f_roll * dx
-        en[E_GRADE] += f_grade * dx
-        en[E_TRACTION] += f_x * dx
-        if pe < 0.0:
-            en[E_REGEN] += -pe * dt
+        w_e, d_ke, p_mech, fuel = pgu_engine(p_pgu, w_e, dt, dp, p_pgu_max, pgu_w, pgu_f, eta_g, j_pgu)
+        book_step(
+            en,
+            dt,
+            dx,
+            fuel * lhv * dt,
+            p_mech,
+            p_pgu,
+            eta_g,
+            d_ke,
+            p_bat,
+            bat_loss,
+            de_chem,
+            pe,
+            N_WHEELS * t_m * gear * w_w,
+            N_WHEELS * c_b * w_w * w_w,
+            f_x,
+            r * w_w - v,
+            f_brake,
+            f_aero,
+            f_roll,
+            f_grade,
+        )
         x += dx
         x_out[k + 1], soc_out[k + 1] = x, soc
         ppgu_out[k + 1], pbat_out[k + 1], fuel_out[k + 1], mode_out[k + 1] = p_pgu, p_bat, fuel, mode

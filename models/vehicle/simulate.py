@@ -53,6 +53,79 @@ DRIVER_I_MAX = 5.0  # m, anti-windup clamp of the integrated speed error
 
 
 @njit(cache=True, error_model="numpy")
+def bus_limit(t_m, w_m, p_avail, p_chg, n_motor, m_loss, m_par):
+    """Scale the motor torque into the bus limits: drive within PGU + battery discharge power, regeneration
+    within the battery's charge acceptance; (torque, whether the drive limit cut it)."""
+    limited = False
+    for _ in range(3):
+        pe = n_motor * motor_electric_power(t_m, w_m, m_loss, m_par)
+        if pe > p_avail * (1.0 + 1e-6) and t_m > 0.0:
+            t_m *= max(p_avail, 0.0) / pe
+            limited = True
+        elif pe < -p_chg * (1.0 + 1e-6) and t_m < 0.0:
+            t_m *= p_chg / (-pe)
+        else:
+            break
+    return t_m, limited
+
+
+@njit(cache=True, error_model="numpy")
+def bus_balance(p_motors, p_pgu, p_chg):
+    """(PGU power, battery power) [W] on the ideal bus: the battery supplies the rest; the PGU sheds load if
+    the battery cannot accept the surplus."""
+    p_bat = p_motors - p_pgu
+    if p_bat < -p_chg and p_pgu > 0.0:
+        p_pgu = max(p_motors + p_chg, 0.0)
+        p_bat = p_motors - p_pgu
+    return p_pgu, p_bat
+
+
+@njit(cache=True, error_model="numpy")
+def pgu_engine(p_pgu, w_e, dt, dp, p_pgu_max, pgu_w, pgu_f, eta_g, j_pgu):
+    """Engine on the PGU's best-efficiency curve at electrical output p_pgu over one step from speed w_e:
+    (new speed [rad/s], PGU kinetic energy change [J], engine mechanical power [W], fuel rate [kg/s]). The
+    kinetic energy is charged to the engine; beyond the curve's end the fuel rate follows its last slope."""
+    w_e_new = interp_uniform(p_pgu, 0.0, dp, pgu_w) if p_pgu > 0.0 else 0.0
+    d_ke = 0.5 * j_pgu * (w_e_new * w_e_new - w_e * w_e)
+    p_mech = p_pgu / eta_g + d_ke / dt
+    fuel = 0.0
+    if p_pgu > 0.0:
+        pe_eq = max(p_mech, 0.0) * eta_g
+        if pe_eq <= p_pgu_max:
+            fuel = interp_uniform(pe_eq, 0.0, dp, pgu_f)
+        else:
+            slope = (pgu_f[-1] - pgu_f[-2]) / dp
+            fuel = pgu_f[-1] + (pe_eq - p_pgu_max) * slope
+    return w_e_new, d_ke, p_mech, fuel
+
+
+@njit(cache=True, error_model="numpy")
+def book_step(en, dt, dx, fuel_j, p_mech, p_pgu, eta_g, d_ke, p_bat, bat_loss, de_chem, pe, pm, bearing_ww,
+              f_x, slip_speed, f_brake, f_aero, f_roll, f_grade):
+    """Add one step to the energy books `en` [J] (both hybrid modes): fuel_j the fuel energy burnt, pe / pm
+    the motors' electrical / mechanical power, bearing_ww n c_b w_wheel^2, slip_speed r w_wheel - v."""
+    en[E_FUEL] += fuel_j
+    en[E_ENGINE_LOSS] += fuel_j - p_mech * dt
+    en[E_GEN_LOSS] += p_pgu * (1.0 / eta_g - 1.0) * dt
+    en[E_PGU_ELEC] += p_pgu * dt
+    en[E_PGU_KE] += d_ke
+    en[E_BAT_TERMINAL] += p_bat * dt
+    en[E_BAT_LOSS] += bat_loss * dt
+    en[E_BAT_CHEM] += -de_chem
+    en[E_MOTOR_LOSS] += (pe - pm) * dt
+    en[E_MOTOR_MECH] += pm * dt
+    en[E_BEARING] += bearing_ww * dt
+    en[E_SLIP] += f_x * slip_speed * dt
+    en[E_BRAKE] += f_brake * dx
+    en[E_AERO] += f_aero * dx
+    en[E_ROLL] += f_roll * dx
+    en[E_GRADE] += f_grade * dx
+    en[E_TRACTION] += f_x * dx
+    if pe < 0.0:
+        en[E_REGEN] += -pe * dt
+
+
+@njit(cache=True, error_model="numpy")
 def _sim_kernel(dt, vref, grade_dx, grade_sin, grade_cos, m_total, m_drive, m_eff, r, crr, cda_half, c_b,
                 brake_c, brake_v, grav, inv_ratio, inv_slip, peak_ratio, m_loss, m_env, m_par, gear, tau_m,
                 b_tab, b_par, soc0, soc_min,
@@ -120,16 +193,8 @@ def _sim_kernel(dt, vref, grade_dx, grade_sin, grade_cos, m_total, m_drive, m_ef
         t_m = min(max(t_m, -t_env), t_env)
         if mode == MODE_BRAKING and t_m > 0.0:
             t_m = 0.0
-        p_avail = p_pgu + p_dis
-        for _ in range(3):
-            pe = n_motor * motor_electric_power(t_m, w_m, m_loss, m_par)
-            if pe > p_avail * (1.0 + 1e-6) and t_m > 0.0:
-                t_m *= max(p_avail, 0.0) / pe
-                limited = True
-            elif pe < -p_chg * (1.0 + 1e-6) and t_m < 0.0:
-                t_m *= p_chg / (-pe)
-            else:
-                break
+        t_m, bus_limited = bus_limit(t_m, w_m, p_pgu + p_dis, p_chg, n_motor, m_loss, m_par)
+        limited = limited or bus_limited
         # forces on the vehicle
         f_x = n_motor * (t_m * gear - c_b * w_w) / r
         f_brake = 0.0
@@ -146,45 +211,12 @@ def _sim_kernel(dt, vref, grade_dx, grade_sin, grade_cos, m_total, m_drive, m_ef
         w_mid = wheel_speed(v_mid, r, s, fw >= 0.0)
         pm_mech = n_motor * t_m * gear * w_mid
         pe_mid = n_motor * motor_electric_power(t_m, gear * w_mid, m_loss, m_par)
-        # bus: battery supplies the rest; PGU sheds load if the battery cannot accept the surplus
-        p_bat = pe_mid - p_pgu
-        if p_bat < -p_chg and p_pgu > 0.0:
-            p_pgu = max(pe_mid + p_chg, 0.0)
-            p_bat = pe_mid - p_pgu
+        p_pgu, p_bat = bus_balance(pe_mid, p_pgu, p_chg)
         soc, _cur, _voc, _res, bat_loss, de_chem = battery_step(soc, p_bat, dt, b_tab, b_par)
-        # engine on the best-efficiency curve; the PGU inertia's kinetic energy is charged to the engine
-        w_e_new = interp_uniform(p_pgu, 0.0, dp, pgu_w) if p_pgu > 0.0 else 0.0
-        d_ke = 0.5 * j_pgu * (w_e_new * w_e_new - w_e * w_e)
-        p_mech = p_pgu / eta_g + d_ke / dt
-        fuel = 0.0
-        if p_pgu > 0.0:
-            pe_eq = max(p_mech, 0.0) * eta_g
-            if pe_eq <= p_pgu_max:
-                fuel = interp_uniform(pe_eq, 0.0, dp, pgu_f)
-            else:
-                slope = (pgu_f[-1] - pgu_f[-2]) / dp
-                fuel = pgu_f[-1] + (pe_eq - p_pgu_max) * slope
-        w_e = w_e_new
-        # books [J]
-        en[E_FUEL] += fuel * lhv * dt
-        en[E_ENGINE_LOSS] += fuel * lhv * dt - p_mech * dt
-        en[E_GEN_LOSS] += p_pgu * (1.0 / eta_g - 1.0) * dt
-        en[E_PGU_ELEC] += p_pgu * dt
-        en[E_PGU_KE] += d_ke
-        en[E_BAT_TERMINAL] += p_bat * dt
-        en[E_BAT_LOSS] += bat_loss * dt
-        en[E_BAT_CHEM] += -de_chem
-        en[E_MOTOR_LOSS] += (pe_mid - pm_mech) * dt
-        en[E_MOTOR_MECH] += pm_mech * dt
-        en[E_BEARING] += n_motor * c_b * w_w * w_mid * dt
-        en[E_SLIP] += f_x * (r * w_mid - v_mid) * dt
-        en[E_BRAKE] += f_brake_eff * dx
-        en[E_AERO] += f_aero * dx
-        en[E_ROLL] += f_roll * dx
-        en[E_GRADE] += f_grade * dx
-        en[E_TRACTION] += f_x * dx
-        if pe_mid < 0.0:
-            en[E_REGEN] += -pe_mid * dt
+        w_e, d_ke, p_mech, fuel = pgu_engine(p_pgu, w_e, dt, dp, p_pgu_max, pgu_w, pgu_f, eta_g, j_pgu)
+        book_step(en, dt, dx, fuel * lhv * dt, p_mech, p_pgu, eta_g, d_ke, p_bat, bat_loss, de_chem, pe_mid,
+                  pm_mech, n_motor * c_b * w_w * w_mid, f_x, r * w_mid - v_mid, f_brake_eff, f_aero, f_roll,
+                  f_grade)
         # driver integrator with anti-windup
         if not limited:
             integ = min(max(integ + err * dt, -DRIVER_I_MAX), DRIVER_I_MAX)
