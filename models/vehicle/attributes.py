@@ -18,6 +18,7 @@ import numpy as np
 from models.vehicle.baseline import (
     MISSED_FORCE_THRESHOLD_N,
     baseline_fuel_economy_mpg,
+    fuel_economy_mpg,
     improvement_pct,
     tracking,
 )
@@ -34,8 +35,6 @@ from models.vehicle.ride import (
 from models.vehicle.schedule import MPH_TO_M_S, Schedule, load_schedule
 from models.vehicle.simulate import SimulationResult, prepare, recharge_fuel, simulate
 
-US_GALLON_M3 = 3.785411784e-3  # exact
-METRE_PER_MILE = 1609.344  # exact
 GRADE_2PCT = 0.02
 
 
@@ -131,13 +130,6 @@ class VehicleAttributes:
         return {k: float(v) for k, v in asdict(self).items()}
 
 
-def _fuel_economy_mpg(distance_m: float, fuel_kg: float, density: float) -> float:
-    """Miles per US gallon; a run that burns no fuel (all-electric within the SOC window) has none."""
-    if fuel_kg <= 0.0:
-        return float("inf") if distance_m > 0 else float("nan")
-    return (distance_m / METRE_PER_MILE) / (fuel_kg / density / US_GALLON_M3)
-
-
 def energy_closure(sim: SimulationResult, stored_change_j: float, eff_mass_kg: float) -> tuple[float, float]:
     """(kinetic energy change [J], closure error [% of fuel energy]) of fuel = losses + work + stored."""
     e = sim.energy
@@ -206,7 +198,7 @@ def run(design: VehicleDesign, scenario: Scenario) -> tuple[VehicleAttributes, S
         "pitch_frequency_hz": ride_result.pitch_frequency_hz}
     modes = np.bincount(sim.mode[1:], minlength=3) / max(sim.mode.size - 1, 1)
     e = sim.energy
-    mpg = _fuel_economy_mpg(dist, fuel + corr_fuel, tr.fuel_density_kg_m3)
+    mpg = fuel_economy_mpg(dist, fuel + corr_fuel, tr.fuel_density_kg_m3)
     if compare:
         base = compare["conventional_fuel_economy_mpg"]
         compare["fuel_economy_improvement_pct"] = improvement_pct(mpg, base)

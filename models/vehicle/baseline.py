@@ -68,7 +68,8 @@ class ConventionalAttributes:
 
 
 def fuel_economy_mpg(distance_m: float, fuel_kg: float, density_kg_m3: float) -> float:
-    """Miles per US gallon (inf if no fuel was burnt over a positive distance)."""
+    """Miles per US gallon (inf if no fuel was burnt over a positive distance: a hybrid run all-electric
+    within its SOC window)."""
     if fuel_kg <= 0.0:
         return float("inf") if distance_m > 0 else float("nan")
     return (distance_m / METRE_PER_MILE) / (fuel_kg / density_kg_m3 / US_GALLON_M3)
@@ -80,11 +81,6 @@ def tracking(speed_m_s, reference_m_s, deficit_m_s=None) -> tuple[float, float]:
     if deficit_m_s is not None:
         dev = np.maximum(dev, np.asarray(deficit_m_s))
     return float(np.mean(dev) / MPH_TO_M_S), float(np.max(dev) / MPH_TO_M_S)
-
-
-def cda_half(truck) -> float:
-    """0.5 rho Cd A [kg/m] of the truck."""
-    return 0.5 * truck.air_density_kg_m3 * truck.drag_coefficient * truck.frontal_area_m2
 
 
 def run_conventional(

@@ -47,6 +47,7 @@ from models.vehicle.interp import interp_uniform, interp_uniform2
 from models.vehicle.longitudinal import (
     GRADE_DX_M,
     N_WHEELS,
+    cda_half,
     driver_force,
     road_loads,
     schedule_grade_tables,
@@ -763,7 +764,7 @@ def simulate_conventional(
         gb.final_drive_efficiency,
         tr.wheel_radius_m,
         tr.rolling_resistance,
-        0.5 * tr.air_density_kg_m3 * tr.drag_coefficient * tr.frontal_area_m2,
+        cda_half(tr),
         tr.bearing_viscous_nm_s_per_rad,
         tr.brake_coulomb_nm,
         tr.brake_viscous_nm_s_per_rad,
@@ -815,7 +816,7 @@ def simulate_conventional(
             gc,
             prep.mass_kg,
             tr.rolling_resistance,
-            0.5 * tr.air_density_kg_m3 * tr.drag_coefficient * tr.frontal_area_m2,
+            cda_half(tr),
             tr.gravity_m_s2,
             float(np.median(prep.eff_mass_locked_kg)),
             prep.avail_dv,
@@ -853,7 +854,7 @@ def max_sustained_speed(prep: ConventionalPrepared, grade: float = 0.0) -> float
     tr, gb = prep.truck, prep.powertrain.gearbox
     v = np.linspace(0.5, 45.0, 4000)
     th = np.arctan(grade)
-    load = 0.5 * tr.air_density_kg_m3 * tr.drag_coefficient * tr.frontal_area_m2 * v**2 + (
+    load = cda_half(tr) * v**2 + (
         prep.mass_kg * tr.gravity_m_s2 * (tr.rolling_resistance * np.cos(th) + np.sin(th))
     )
     w_w = v / tr.wheel_radius_m

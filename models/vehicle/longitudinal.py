@@ -23,6 +23,11 @@ N_WHEELS = 8.0
 GRADE_DX_M = 2.0  # uniform resampling step of the grade profile for the O(1) lookup
 
 
+def cda_half(truck) -> float:
+    """0.5 rho Cd A [kg/m] of the truck (road_loads' cda_half)."""
+    return 0.5 * truck.air_density_kg_m3 * truck.drag_coefficient * truck.frontal_area_m2
+
+
 @njit(cache=True, error_model="numpy")
 def road_loads(v, x, grade_dx, grade_sin, grade_cos, m_total, crr, cda_half, grav):
     """(aero, rolling, grade) resistance [N] at speed v [m/s] and distance x [m]; also cos(road angle)."""

@@ -15,6 +15,7 @@ from numba import njit
 
 from models.vehicle import _numba_cache  # noqa: F401  (drops stale kernel caches first)
 from models.vehicle.interp import interp1
+from models.vehicle.longitudinal import cda_half
 from models.vehicle.motor import motor_electric_power, motor_max_torque
 
 V_SCAN_MAX = 70.0  # m/s, upper end of the speed scan (157 mph)
@@ -80,7 +81,7 @@ def max_speed_kernel(grade, m_total, m_drive, r, crr, cda_half, c_b, grav, inv_r
 def _args(prep, grade: float):
     tr = prep.truck
     return (float(grade), prep.mass_kg, prep.drive_mass_kg, tr.wheel_radius_m, tr.rolling_resistance,
-            0.5 * tr.air_density_kg_m3 * tr.drag_coefficient * tr.frontal_area_m2,
+            cda_half(tr),
             tr.bearing_viscous_nm_s_per_rad, tr.gravity_m_s2, prep.tyre_inverse[0], prep.tyre_inverse[1],
             prep.peak_ratio, *prep.motor_params, prep.design.motor_gear_ratio, prep.pgu.max_power_w)
 

@@ -27,6 +27,7 @@ from models.vehicle.battery import battery_step, max_charge_power, max_discharge
 from models.vehicle.interp import interp_uniform
 from models.vehicle.longitudinal import (  # noqa: F401  (GRADE_DX_M, grade_tables: public names of this module)
     GRADE_DX_M,
+    cda_half,
     driver_force,
     grade_tables,
     road_loads,
@@ -362,7 +363,7 @@ def simulate(prep: Prepared, schedule, dt: float = 0.5, initial_soc: float | Non
         out = qs_kernel(
             dt, vref, GRADE_DX_M, gs, gc, prep.mass_kg, prep.drive_mass_kg, prep.eff_mass_kg,
             tr.wheel_radius_m,
-            tr.rolling_resistance, 0.5 * tr.air_density_kg_m3 * tr.drag_coefficient * tr.frontal_area_m2,
+            tr.rolling_resistance, cda_half(tr),
             tr.bearing_viscous_nm_s_per_rad, tr.brake_coulomb_nm, tr.brake_viscous_nm_s_per_rad,
             tr.gravity_m_s2, prep.tyre_inverse[0], prep.tyre_inverse[1], prep.peak_ratio, *prep.motor_params,
             d.motor_gear_ratio, *prep.battery_params, soc0, d.soc_min, d.soc_max, d.charging_point,
@@ -372,7 +373,7 @@ def simulate(prep: Prepared, schedule, dt: float = 0.5, initial_soc: float | Non
         deficit = hybrid_shadow(
             vref, dt, x, soc, miss, MISSED_FORCE_THRESHOLD_N, GRADE_DX_M, gs, gc, prep.mass_kg,
             prep.drive_mass_kg, prep.eff_mass_kg, tr.wheel_radius_m, tr.rolling_resistance,
-            0.5 * tr.air_density_kg_m3 * tr.drag_coefficient * tr.frontal_area_m2,
+            cda_half(tr),
             tr.bearing_viscous_nm_s_per_rad, tr.gravity_m_s2, prep.peak_ratio, *prep.motor_params,
             d.motor_gear_ratio, *prep.battery_params, d.soc_min, prep.pgu.max_power_w)
         return SimulationResult(t, v, vref, x, soc, ppgu, pbat, fuel, mode_tr, fx,
@@ -381,7 +382,7 @@ def simulate(prep: Prepared, schedule, dt: float = 0.5, initial_soc: float | Non
                                 deficit)
     out = _sim_kernel(
         dt, vref, GRADE_DX_M, gs, gc, prep.mass_kg, prep.drive_mass_kg, prep.eff_mass_kg, tr.wheel_radius_m,
-        tr.rolling_resistance, 0.5 * tr.air_density_kg_m3 * tr.drag_coefficient * tr.frontal_area_m2,
+        tr.rolling_resistance, cda_half(tr),
         tr.bearing_viscous_nm_s_per_rad, tr.brake_coulomb_nm, tr.brake_viscous_nm_s_per_rad, tr.gravity_m_s2,
         prep.tyre_inverse[0], prep.tyre_inverse[1], prep.peak_ratio, *prep.motor_params, d.motor_gear_ratio,
         prep.motor_time_constant_s, *prep.battery_params, soc0, d.soc_min, d.soc_max, d.charging_point,
