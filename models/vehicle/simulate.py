@@ -357,39 +357,28 @@ def simulate(prep: Prepared, schedule, dt: float = 0.5, initial_soc: float | Non
     t = np.arange(n + 1) * dt
     vref = schedule.speed_at(t)
     gs, gc = schedule_grade_tables(schedule)
+    # the arguments both kernels take, in their order: road and chassis, tyre, motors; PMS and PGU curve
+    chassis = (GRADE_DX_M, gs, gc, prep.mass_kg, prep.drive_mass_kg, prep.eff_mass_kg, tr.wheel_radius_m,
+               tr.rolling_resistance, cda_half(tr), tr.bearing_viscous_nm_s_per_rad, tr.brake_coulomb_nm,
+               tr.brake_viscous_nm_s_per_rad, tr.gravity_m_s2, *prep.tyre_inverse, prep.peak_ratio,
+               *prep.motor_params, d.motor_gear_ratio)
+    pgu = (soc0, d.soc_min, d.soc_max, d.charging_point, prep.pgu.power_elec_w, prep.pgu.engine_speed_rad_s,
+           prep.pgu.fuel_rate_kg_s, prep.pgu.efficiency, prep.pgu.inertia_kg_m2)
+    miss = deficit = None
     if mode == "quasi-static":
         from models.vehicle.quasi_static import MISSED_FORCE_THRESHOLD_N, hybrid_shadow, qs_kernel
 
-        out = qs_kernel(
-            dt, vref, GRADE_DX_M, gs, gc, prep.mass_kg, prep.drive_mass_kg, prep.eff_mass_kg,
-            tr.wheel_radius_m,
-            tr.rolling_resistance, cda_half(tr),
-            tr.bearing_viscous_nm_s_per_rad, tr.brake_coulomb_nm, tr.brake_viscous_nm_s_per_rad,
-            tr.gravity_m_s2, prep.tyre_inverse[0], prep.tyre_inverse[1], prep.peak_ratio, *prep.motor_params,
-            d.motor_gear_ratio, *prep.battery_params, soc0, d.soc_min, d.soc_max, d.charging_point,
-            prep.pgu.power_elec_w, prep.pgu.engine_speed_rad_s, prep.pgu.fuel_rate_kg_s, prep.pgu.efficiency,
-            prep.pgu.inertia_kg_m2, tr.fuel_lhv_j_per_kg)
-        v, x, soc, ppgu, pbat, fuel, mode_tr, fx, en, w_e, miss = out
+        v, x, soc, ppgu, pbat, fuel, pms_mode, fx, en, w_e, miss = qs_kernel(
+            dt, vref, *chassis, *prep.battery_params, *pgu, tr.fuel_lhv_j_per_kg)
         deficit = hybrid_shadow(
             vref, dt, x, soc, miss, MISSED_FORCE_THRESHOLD_N, GRADE_DX_M, gs, gc, prep.mass_kg,
-            prep.drive_mass_kg, prep.eff_mass_kg, tr.wheel_radius_m, tr.rolling_resistance,
-            cda_half(tr),
+            prep.drive_mass_kg, prep.eff_mass_kg, tr.wheel_radius_m, tr.rolling_resistance, cda_half(tr),
             tr.bearing_viscous_nm_s_per_rad, tr.gravity_m_s2, prep.peak_ratio, *prep.motor_params,
             d.motor_gear_ratio, *prep.battery_params, d.soc_min, prep.pgu.max_power_w)
-        return SimulationResult(t, v, vref, x, soc, ppgu, pbat, fuel, mode_tr, fx,
-                                dict(zip(ENERGY_NAMES, en.tolist(), strict=True)), schedule.section_edges_m,
-                                schedule.section_roughness_class, prep.mass_kg, float(w_e), mode, miss,
-                                deficit)
-    out = _sim_kernel(
-        dt, vref, GRADE_DX_M, gs, gc, prep.mass_kg, prep.drive_mass_kg, prep.eff_mass_kg, tr.wheel_radius_m,
-        tr.rolling_resistance, cda_half(tr),
-        tr.bearing_viscous_nm_s_per_rad, tr.brake_coulomb_nm, tr.brake_viscous_nm_s_per_rad, tr.gravity_m_s2,
-        prep.tyre_inverse[0], prep.tyre_inverse[1], prep.peak_ratio, *prep.motor_params, d.motor_gear_ratio,
-        prep.motor_time_constant_s, *prep.battery_params, soc0, d.soc_min, d.soc_max, d.charging_point,
-        prep.pgu.power_elec_w,
-        prep.pgu.engine_speed_rad_s, prep.pgu.fuel_rate_kg_s, prep.pgu.efficiency, prep.pgu.inertia_kg_m2,
-        tr.pgu_time_constant_s, tr.fuel_lhv_j_per_kg, kp, ki, bool(coast))
-    v, x, soc, ppgu, pbat, fuel, mode, fx, en, w_e = out
-    return SimulationResult(t, v, vref, x, soc, ppgu, pbat, fuel, mode, fx,
+    else:
+        v, x, soc, ppgu, pbat, fuel, pms_mode, fx, en, w_e = _sim_kernel(
+            dt, vref, *chassis, prep.motor_time_constant_s, *prep.battery_params, *pgu,
+            tr.pgu_time_constant_s, tr.fuel_lhv_j_per_kg, kp, ki, bool(coast))
+    return SimulationResult(t, v, vref, x, soc, ppgu, pbat, fuel, pms_mode, fx,
                             dict(zip(ENERGY_NAMES, en.tolist(), strict=True)), schedule.section_edges_m,
-                            schedule.section_roughness_class, prep.mass_kg, float(w_e))
+                            schedule.section_roughness_class, prep.mass_kg, float(w_e), mode, miss, deficit)
