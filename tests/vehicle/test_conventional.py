@@ -74,26 +74,27 @@ def test_steady_cruise_fuel_matches_an_independent_calculation(tp):
     assert np.mean(res.fuel_rate_kg_s[steady]) == pytest.approx(fuel_expected, rel=0.03)
 
 
+# where the engine's work goes (every conventional energy book but fuel and engine work)
+SINKS = (
+    "converter_loss",
+    "lockup_loss",
+    "gear_loss",
+    "retarder",
+    "friction_brake",
+    "bearing",
+    "tyre_slip",
+    "aero",
+    "rolling",
+    "grade",
+    "engine_kinetic",
+)
+
+
 def test_forward_energy_books_close(tp, gentle):
     """Engine work = converter + lock-up + gear + retarder + brakes + bearings + slip + road + engine KE."""
     res = simulate_conventional(prepare_conventional(tp, True), gentle, 0.5, "forward")
     e = res.energy
-    sinks = sum(
-        e[k]
-        for k in (
-            "converter_loss",
-            "lockup_loss",
-            "gear_loss",
-            "retarder",
-            "friction_brake",
-            "bearing",
-            "tyre_slip",
-            "aero",
-            "rolling",
-            "grade",
-            "engine_kinetic",
-        )
-    )
+    sinks = sum(e[k] for k in SINKS)
     assert sinks == pytest.approx(e["engine_work"], rel=5e-3)  # starts and ends at rest
     assert 0.30 < e["engine_work"] / e["fuel"] < 0.45  # brake efficiency of a heavy diesel over a cycle
 
@@ -258,20 +259,5 @@ def test_random_schedules_close_the_books(tp, seed):
         if mode == "forward":
             e = r.energy
             d_kin = 0.5 * prep.eff_mass_open_kg[0] * (r.speed_m_s[-1] ** 2 - r.speed_m_s[0] ** 2)
-            sinks = sum(
-                e[k]
-                for k in (
-                    "converter_loss",
-                    "lockup_loss",
-                    "gear_loss",
-                    "retarder",
-                    "friction_brake",
-                    "bearing",
-                    "tyre_slip",
-                    "aero",
-                    "rolling",
-                    "grade",
-                    "engine_kinetic",
-                )
-            )
+            sinks = sum(e[k] for k in SINKS)
             assert sinks + d_kin == pytest.approx(e["engine_work"], rel=0.01, abs=1e5)
