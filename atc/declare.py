@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -208,20 +208,7 @@ def _resolve(element: Element) -> Element:
     analysis = element.analysis
     if isinstance(analysis, str):
         analysis = resolve_callable(analysis)
-    return Element(
-        name=element.name,
-        variables=element.variables,
-        responses=element.responses,
-        analysis=analysis,
-        targets=element.targets,
-        constraints=element.constraints,
-        objective=element.objective,
-        children=tuple(_resolve(c) for c in element.children),
-        linking=element.linking,
-        passed_up=element.passed_up,
-        computed_copies=element.computed_copies,
-        start_from_parent=element.start_from_parent,
-    )
+    return replace(element, analysis=analysis, children=tuple(_resolve(c) for c in element.children))
 
 
 def _check_bounds(elem: str, fld: str, lo: np.ndarray, hi: np.ndarray, size: int) -> None:
@@ -365,11 +352,9 @@ def _validate_element(element: Element, is_root: bool) -> None:
             raise DeclarationError(name, "objective", f"unknown response or variable {element.objective!r}")
         if names[element.objective] != 1:
             raise DeclarationError(name, "objective", "must name a scalar quantity")
-    child_names = set()
     for child in element.children:
         if not isinstance(child, Element):
             raise DeclarationError(name, "children", f"must be Element instances, got {type(child).__name__}")
-        child_names.add(child.name)
     # linking variables: bounds of the master copy are the intersection of the siblings' bounds
     shared: dict[str, list[Element]] = {}
     for child in element.children:

@@ -45,32 +45,21 @@ class Strategy:
     dual_tol: float = 1e-3
 
     def __post_init__(self) -> None:
-        checks = {
-            "tol": self.tol > 0,
-            "weight": self.weight > 0,
-            "beta": self.beta >= 1.0,
-            "gamma": 0.0 < self.gamma <= 1.0,
-            "inner_tol": self.inner_tol > 0,
-            "max_inner": self.max_inner >= 1,
-            "max_weight": self.max_weight >= self.weight,
-            "max_iter": self.max_iter >= 1,
-            "dual_tol": self.dual_tol > 0,
+        rules = {  # option: (holds, the rule as the error message states it)
+            "tol": (self.tol > 0, "> 0"),
+            "weight": (self.weight > 0, "> 0"),
+            "beta": (self.beta >= 1.0, ">= 1"),
+            "gamma": (0.0 < self.gamma <= 1.0, "in (0, 1]"),
+            "inner_tol": (self.inner_tol > 0, "> 0"),
+            "max_inner": (self.max_inner >= 1, ">= 1"),
+            "max_weight": (self.max_weight >= self.weight, ">= weight"),
+            "max_iter": (self.max_iter >= 1, ">= 1"),
+            "dual_tol": (self.dual_tol > 0, "> 0"),
         }
-        rules = {
-            "tol": "> 0",
-            "weight": "> 0",
-            "beta": ">= 1",
-            "gamma": "in (0, 1]",
-            "inner_tol": "> 0",
-            "max_inner": ">= 1",
-            "max_weight": ">= weight",
-            "max_iter": ">= 1",
-            "dual_tol": "> 0",
-        }
-        for key, ok in checks.items():
+        for key, (ok, rule) in rules.items():
             if not ok:
                 raise ValueError(
-                    f"strategy {self.name!r}: option {key!r} must be {rules[key]}, got {getattr(self, key)!r}"
+                    f"strategy {self.name!r}: option {key!r} must be {rule}, got {getattr(self, key)!r}"
                 )
 
     def initial_penalty(self, scale: np.ndarray) -> LinkPenalty:
@@ -83,9 +72,11 @@ class Strategy:
         v = pen.v + 2.0 * pen.w * pen.w * pen.scaled(c) if self.multipliers else pen.v
         w = pen.w
         if self.beta > 1.0:
-            grow = np.ones(c.size, dtype=bool) if c_prev is None else np.abs(c) > self.gamma * np.abs(c_prev)
-            if self.nested:
+            # nested (epsilon): all weights grow after an inner loop; else where |c| did not drop by gamma
+            if self.nested or c_prev is None:
                 grow = np.ones(c.size, dtype=bool)
+            else:
+                grow = np.abs(c) > self.gamma * np.abs(c_prev)
             w = np.where(grow, np.minimum(pen.w * self.beta, self.max_weight), pen.w)
         return LinkPenalty(v=v, w=w, s=pen.s)
 
