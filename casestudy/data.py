@@ -6,8 +6,6 @@
 
 from __future__ import annotations
 
-import math
-
 BATTERIES = ("pb", "li", "nimh")
 
 # [K04] sec. 5-6: targets at GCVW (one-sided) and the single performance constraint.
@@ -95,6 +93,3 @@ PAPER_TABLE5 = {
     "nimh": (12.84, 20.22, 2.48, 1849.0),
     "pb": (13.86, 19.65, 2.48, 1974.0),
 }
-
-ATM_PA = 101325.0  # exact (standard atmosphere)
-RPM_TO_RAD_S = 2.0 * math.pi / 60.0

@@ -15,8 +15,9 @@ from typing import Any
 
 import numpy as np
 
-ENGINE_INPUTS = ("displacement_m3", "compression_ratio", "max_boost_pressure_pa", "wastegate_speed_rad_s")
-SUSPENSION_INPUTS = ("R_S", "R_P", "R_12", "L_H", "X3", "Y3", "L_R", "alpha")
+from surrogates.space import MAP_INPUTS
+
+ENGINE_INPUTS = MAP_INPUTS  # the four engine design variables, Table 1 order (the surrogate's map inputs)
 VEHICLE_RESPONSES = (
     "fuel_economy_mpg",
     "absorbed_power_w",
@@ -56,8 +57,11 @@ def module_count(battery: str, battery_ah: float) -> int:
 
 
 def engine_vector(values: Mapping[str, Any]) -> np.ndarray:
-    """The surrogate's SI input vector (Table 1 order, injection timing last, unused by the surrogate)."""
-    return np.array([float(values[k]) for k in ENGINE_INPUTS] + [345.0])
+    """The surrogate's SI input vector (Table 1 order; the injection timing, unused by the surrogate's map,
+    at the centre of its range)."""
+    from surrogates.engine_surrogate import design_vector
+
+    return design_vector(values, required=ENGINE_INPUTS)
 
 
 def surrogate_tables(values: Mapping[str, Any]) -> tuple[np.ndarray, np.ndarray]:
@@ -174,10 +178,10 @@ def _suspension_args(axle: str) -> tuple[float, tuple, tuple]:
 def suspension_analysis(values: Mapping[str, Any], *, axle: str) -> dict[str, Any]:
     """Suspension system (eq. 3): equivalent wheel stiffness and damping of a geometry, and its validity
     margins (all >= 0 for a valid geometry, `models.suspension.constraint_margins`)."""
-    from models.suspension import kernel
+    from models.suspension import VARIABLE_NAMES, kernel
 
     load, fast, lim = _suspension_args(axle)
-    x = [float(values[k]) for k in SUSPENSION_INPUTS]
+    x = [float(values[k]) for k in VARIABLE_NAMES]
     k, c, _, _ = kernel.evaluate_fast(*x, load, *fast)
     margins = np.empty(kernel.N_CONSTRAINTS)
     kernel.constraints(*x, *lim, margins)

@@ -24,8 +24,6 @@ from atc import Constraint, Element, Problem, Response, Target, Variable
 from casestudy import data, levels
 from casestudy.spec import CaseSpec
 
-ENGINE_START = None  # filled lazily: models.engine.BASELINE_DESIGN's four inputs
-
 
 def engine_start() -> dict[str, float]:
     """Initial engine inputs: the engine model's baseline design (12.7 l, CR 15, 2.2 atm, 1500 rpm)."""
@@ -58,20 +56,14 @@ def compromise_timing(values: dict[str, float] | None = None) -> tuple[float, ob
     return timing, emap
 
 
-def _mid(lo: float, hi: float) -> float:
-    return 0.5 * (lo + hi)
-
-
 def suspension_element(axle: str) -> Element:
     """One trailing-arm unit: geometry -> (k, c), valid geometry (margins >= 0)."""
-    from models.suspension import BOUNDS, kernel
+    from models.suspension import BOUNDS, VARIABLE_NAMES, kernel
 
     k_lo, k_hi = data.SUSPENSION_RESPONSE_BOUNDS[f"{axle}.stiffness_n_m"]
     c_lo, c_hi = data.SUSPENSION_RESPONSE_BOUNDS[f"{axle}.damping_n_s_m"]
-    variables = tuple(
-        Variable(n, lo, hi, _mid(lo, hi))
-        for n, (lo, hi) in zip(levels.SUSPENSION_INPUTS, BOUNDS, strict=True)
-    )
+    # no initial value: a variable starts at the centre of its box
+    variables = tuple(Variable(n, lo, hi) for n, (lo, hi) in zip(VARIABLE_NAMES, BOUNDS, strict=True))
     return Element(
         axle,
         variables=variables,
@@ -119,7 +111,7 @@ def vehicle_element(spec: CaseSpec, children: tuple[Element, ...]) -> Element:
     t, c = spec.targets, spec.constraints
     bounds = spec.bounds()
     start = engine_start()
-    local = tuple(Variable(k, lo, hi, _mid(lo, hi)) for k, (lo, hi) in bounds.items())
+    local = tuple(Variable(k, lo, hi) for k, (lo, hi) in bounds.items())  # from the box centre
     engine = tuple(Variable(k, lo, hi, start[k]) for k, (lo, hi) in engine_bounds().items())
     targets = (
         Target("fuel_economy_mpg", t.fuel_economy_mpg, ">=", weight=1.0 / t.fuel_economy_mpg),

@@ -17,6 +17,7 @@ from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 import numpy as np
 
 import atc
+from atc.solvers import FEASIBILITY_TOL  # absolute: a constraint met to the solvers' precision
 from casestudy import data, levels
 from casestudy.problem import build_problem, compromise_timing, engine_start, solver_setup
 from casestudy.result import (
@@ -30,9 +31,6 @@ from casestudy.result import (
     VehicleDesignOut,
 )
 from casestudy.spec import CaseSpec
-
-RAD_S_TO_RPM = 60.0 / (2.0 * np.pi)
-FEASIBILITY_TOL = 1e-6  # absolute, as atc.solvers.FEASIBILITY_TOL: a constraint met to solver precision
 
 
 def _executor(spec: CaseSpec) -> Executor | None:
@@ -151,9 +149,10 @@ def _rows(spec: CaseSpec, a) -> list[AttributeRow]:
 
 
 def _suspension(axle: str, spec: CaseSpec, r: atc.ATCResult) -> SuspensionDesignOut:
+    from models.suspension import VARIABLE_NAMES
     from models.suspension.data import PAPER_GEOMETRIES
 
-    geom = {k: float(r.x[axle][k]) for k in levels.SUSPENSION_INPUTS}
+    geom = {k: float(r.x[axle][k]) for k in VARIABLE_NAMES}
     out = levels.suspension_analysis(geom, axle=axle)
     paper_key = {"pb": "Pb", "li": "Li", "nimh": "NiMH"}[spec.battery]
     return SuspensionDesignOut(
@@ -164,17 +163,18 @@ def _suspension(axle: str, spec: CaseSpec, r: atc.ATCResult) -> SuspensionDesign
         cascaded_stiffness_n_m=float(r.copies["vehicle"][f"{axle}.stiffness_n_m"]),
         cascaded_damping_n_s_m=float(r.copies["vehicle"][f"{axle}.damping_n_s_m"]),
         valid=bool(np.all(out["margins"] >= -1e-6)),
-        paper_geometry=dict(zip(levels.SUSPENSION_INPUTS, PAPER_GEOMETRIES[axle][paper_key], strict=True)),
+        paper_geometry=dict(zip(VARIABLE_NAMES, PAPER_GEOMETRIES[axle][paper_key], strict=True)),
     )
 
 
 def _timing_map(engine_x: dict, timing: float) -> TimingMapOut:
     from models.engine import engine_map
+    from models.engine.design import RPM_TO_RAD_S
 
     emap = engine_map(levels.engine_design(engine_x, timing), timing="optimised")
     tm = np.where(emap.computed, emap.injection_timing_deg, np.nan)
     return TimingMapOut(
-        speed_rpm=(emap.speed_rad_s * RAD_S_TO_RPM).tolist(),
+        speed_rpm=(emap.speed_rad_s / RPM_TO_RAD_S).tolist(),
         fuel_mg_per_stroke=emap.fuel_mg_per_stroke.tolist(),
         timing_deg=[[None if not np.isfinite(v) else float(v) for v in row] for row in tm],
         compromise_timing_deg=timing,
@@ -205,6 +205,8 @@ def run_case(
     callback(progress: atc.Progress) is called after every subproblem solve and iteration (element, evalua-
     tions, objective, per-link inconsistency); return True to cancel (the result then has converged False).
     """
+    from models.engine.constants import ATM_PA
+    from models.engine.design import RPM_TO_RAD_S
     from models.vehicle import evaluate
 
     started = time.perf_counter()
@@ -235,8 +237,8 @@ def run_case(
     engine = EngineDesignOut(
         **{k: float(ex[k]) for k in levels.ENGINE_INPUTS},
         displacement_l=float(ex["displacement_m3"]) * 1e3,
-        max_boost_atm=float(ex["max_boost_pressure_pa"]) / data.ATM_PA,
-        wastegate_rpm=float(ex["wastegate_speed_rad_s"]) * RAD_S_TO_RPM,
+        max_boost_atm=float(ex["max_boost_pressure_pa"]) / ATM_PA,
+        wastegate_rpm=float(ex["wastegate_speed_rad_s"]) / RPM_TO_RAD_S,
         injection_timing_deg=timing,
         torque_rms_relative_difference=float(np.linalg.norm(e_torque - v_torque) / np.linalg.norm(v_torque)),
         torque_max_abs_difference_nm=float(np.max(np.abs(e_torque - v_torque))),
@@ -279,7 +281,7 @@ def run_case(
         front_suspension=front,
         rear_suspension=rear,
         engine_maps=EngineMapsOut(
-            speed_rpm=(grid.speed_rad_s * RAD_S_TO_RPM).tolist(),
+            speed_rpm=(grid.speed_rad_s / RPM_TO_RAD_S).tolist(),
             fraction=grid.fraction.tolist(),
             vehicle_torque_nm=v_torque.tolist(),
             engine_torque_nm=e_torque.tolist(),

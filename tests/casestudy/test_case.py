@@ -148,9 +148,9 @@ def test_vehicle_objective_is_zero_when_every_target_is_met():
 
 
 def test_suspension_level_agrees_with_the_suspension_model():
-    from models.suspension import BOUNDS, SuspensionGeometry, evaluate
+    from models.suspension import BOUNDS, VARIABLE_NAMES, SuspensionGeometry, evaluate
 
-    geom = {k: 0.5 * (lo + hi) for k, (lo, hi) in zip(levels.SUSPENSION_INPUTS, BOUNDS, strict=True)}
+    geom = {k: 0.5 * (lo + hi) for k, (lo, hi) in zip(VARIABLE_NAMES, BOUNDS, strict=True)}
     geom.update(R_S=0.03, R_P=0.11, R_12=0.01)
     out = levels.suspension_analysis(geom, axle="rear")
     ref = evaluate(SuspensionGeometry(**geom), "rear", "gcvw")
