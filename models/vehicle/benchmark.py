@@ -12,19 +12,19 @@ import time
 import numpy as np
 
 
-def _stats(samples: list[float]) -> tuple[float, float, float]:
-    a = np.asarray(samples) * 1e3
+def _stats(a: np.ndarray) -> tuple[float, float, float]:
     return float(np.median(a)), float(a.min()), float(a.max())
 
 
-def _time(fn, n: int) -> tuple[list[float], list[float]]:
+def time_runs(fn, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Wall-clock and process CPU time [ms] of n calls of fn (the vehicle, modes and ride benchmarks)."""
     wall, cpu = [], []
     for _ in range(n):
         t0, c0 = time.perf_counter(), time.process_time()
         fn()
         wall.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
-    return wall, cpu
+    return np.asarray(wall) * 1e3, np.asarray(cpu) * 1e3
 
 
 def run(n: int = 50, battery: str = "pb", dt_s: float = 0.5) -> dict:
@@ -56,7 +56,7 @@ def run(n: int = 50, battery: str = "pb", dt_s: float = 0.5) -> dict:
           f"first call incl. imports and numba cache load {first:.2f} s")
     print(f"{'case':52s} {'wall median/min/max ms':>26s} {'cpu median/min/max ms':>26s}")
     for name, fn in cases.items():
-        wall, cpu = _time(fn, n)
+        wall, cpu = time_runs(fn, n)
         w, c = _stats(wall), _stats(cpu)
         out[name.strip()] = {"wall_ms": w, "cpu_ms": c}
         print(f"{name:52s} {w[0]:8.3f} {w[1]:8.3f} {w[2]:8.3f} {c[0]:8.3f} {c[1]:8.3f} {c[2]:8.3f}")

@@ -9,19 +9,15 @@ Goal (issue 11): quasi-static at least 5x faster than forward on the same schedu
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
+
+from models.vehicle.benchmark import time_runs
 
 
 def _time(fn, n: int) -> tuple[float, float, float]:
-    wall, cpu = [], []
-    for _ in range(n):
-        t0, c0 = time.perf_counter(), time.process_time()
-        fn()
-        wall.append(time.perf_counter() - t0)
-        cpu.append(time.process_time() - c0)
-    return float(np.median(wall) * 1e3), float(np.min(wall) * 1e3), float(np.median(cpu) * 1e3)
+    """(wall median, wall min, CPU median) [ms] of n calls of fn."""
+    wall, cpu = time_runs(fn, n)
+    return float(np.median(wall)), float(wall.min()), float(np.median(cpu))
 
 
 def run(schedule: str = "paper_910s", n: int = 50, dt_s: float = 0.5) -> dict:

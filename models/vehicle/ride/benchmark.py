@@ -13,6 +13,8 @@ import time
 
 import numpy as np
 
+from models.vehicle.benchmark import time_runs
+
 
 def _schedule():
     """The vehicle package's 2150 s reconstruction (reference speeds, trapezoid distance)."""
@@ -27,16 +29,6 @@ def _schedule():
         from models.vehicle.ride.example import example_run
 
         return ("ride example_run", *example_run())
-
-
-def _time(fn, n: int) -> tuple[np.ndarray, np.ndarray]:
-    wall, cpu = [], []
-    for _ in range(n):
-        t0, c0 = time.perf_counter(), time.process_time()
-        fn()
-        wall.append(time.perf_counter() - t0)
-        cpu.append(time.process_time() - c0)
-    return np.asarray(wall) * 1e3, np.asarray(cpu) * 1e3
 
 
 def run(n: int = 50, seeds: int = 8, reference: bool = False) -> dict:
@@ -64,7 +56,7 @@ def run(n: int = 50, seeds: int = 8, reference: bool = False) -> dict:
     }
     print(f"{'path':48s} {'runs':>4s} {'wall median/min/max ms':>26s} {'cpu median/min/max ms':>26s}")
     for label, (fn, runs) in cases.items():
-        wall, cpu = _time(fn, runs)
+        wall, cpu = time_runs(fn, runs)
         out[label] = {"wall_ms": float(np.median(wall)), "cpu_ms": float(np.median(cpu))}
         print(f"{label:48s} {runs:4d} {np.median(wall):8.2f} {wall.min():8.2f} {wall.max():8.2f} "
               f"{np.median(cpu):8.2f} {cpu.min():8.2f} {cpu.max():8.2f}")
