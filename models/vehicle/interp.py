@@ -40,30 +40,6 @@ def interp_uniform(x: float, x0: float, dx: float, fp: np.ndarray) -> float:
 
 
 @njit(cache=True, error_model="numpy")
-def interp2(x: float, y: float, xp: np.ndarray, yp: np.ndarray, table: np.ndarray) -> float:
-    """Bilinear interpolation of table[i, j] at (xp[i], yp[j]); inputs clipped to the grid."""
-    nx, ny = xp.size, yp.size
-    if x < xp[0]:
-        x = xp[0]
-    elif x > xp[nx - 1]:
-        x = xp[nx - 1]
-    if y < yp[0]:
-        y = yp[0]
-    elif y > yp[ny - 1]:
-        y = yp[ny - 1]
-    i = 0
-    while i < nx - 2 and xp[i + 1] <= x:
-        i += 1
-    j = 0
-    while j < ny - 2 and yp[j + 1] <= y:
-        j += 1
-    tx = (x - xp[i]) / (xp[i + 1] - xp[i])
-    ty = (y - yp[j]) / (yp[j + 1] - yp[j])
-    return ((1 - tx) * (1 - ty) * table[i, j] + tx * (1 - ty) * table[i + 1, j]
-            + (1 - tx) * ty * table[i, j + 1] + tx * ty * table[i + 1, j + 1])
-
-
-@njit(cache=True, error_model="numpy")
 def interp_uniform2(x: float, y: float, x0: float, dx: float, y0: float, dy: float,
                     table: np.ndarray) -> float:
     """Bilinear interpolation on a uniform grid (x0 + i dx, y0 + j dy), inputs clipped to the grid (O(1))."""

@@ -27,6 +27,7 @@ from models.vehicle.battery import battery_step, max_charge_power, max_discharge
 from models.vehicle.interp import interp_uniform
 from models.vehicle.longitudinal import (  # noqa: F401  (GRADE_DX_M, grade_tables: public names of this module)
     GRADE_DX_M,
+    N_WHEELS,
     cda_half,
     driver_force,
     grade_tables,
@@ -145,7 +146,7 @@ def _sim_kernel(dt, vref, grade_dx, grade_sin, grade_cos, m_total, m_drive, m_ef
     k_p = 1.0 - np.exp(-dt / tau_pgu)
     dp = pgu_p[1] - pgu_p[0]
     p_pgu_max = pgu_p[-1]
-    n_motor = 8.0
+    n_motor = N_WHEELS
     v = vref[0]
     x = 0.0
     soc = soc0
