@@ -84,11 +84,6 @@ def sync_api_keys(db: Database, hashed: dict[str, str]) -> None:
                 session.add(Tenant(key_hash=key_hash, tenant=tenant, created_at=now()))
 
 
-def tenant_of_key(db: Database, key: str) -> str | None:
-    with db.read() as session:
-        return session.scalar(select(Tenant.tenant).where(Tenant.key_hash == hash_key(key)))
-
-
 # --- jobs: API side -------------------------------------------------------------------------------------
 
 
@@ -272,18 +267,28 @@ def get_sweep(db: Database, tenant: str, sweep_id: str) -> tuple[Sweep, list[Job
         sweep = session.scalar(select(Sweep).where(Sweep.id == sweep_id, Sweep.tenant == tenant))
         if sweep is None:
             return None
-        jobs = list(
-            session.scalars(select(Job).where(Job.sweep_id == sweep_id).order_by(Job.created_at, Job.id))
-        )
-        results = {
-            r.job_id: r
-            for r in session.scalars(
-                select(Result)
-                .options(load_only(Result.job_id, Result.summary, raiseload=True))
-                .where(Result.job_id.in_([j.id for j in jobs]))
-            )
-        }
-        return sweep, jobs, results
+        jobs, results = _sweep_jobs(session, [sweep_id])
+        return sweep, jobs[sweep_id], results
+
+
+def sweep_jobs(db: Database, sweep_ids: Sequence[str]) -> tuple[dict[str, list[Job]], dict[str, Result]]:
+    """The jobs of each sweep in grid order and their results (summary only), in two queries."""
+    with db.read() as session:
+        return _sweep_jobs(session, sweep_ids)
+
+
+def _sweep_jobs(session: Session, sweep_ids: Sequence[str]) -> tuple[dict[str, list[Job]], dict[str, Result]]:
+    ids = list(sweep_ids)
+    jobs: dict[str, list[Job]] = {sweep_id: [] for sweep_id in ids}
+    for job in session.scalars(select(Job).where(Job.sweep_id.in_(ids)).order_by(Job.created_at, Job.id)):
+        jobs[job.sweep_id].append(job)
+    query = (
+        select(Result)
+        .options(load_only(Result.job_id, Result.summary, raiseload=True))
+        .join(Job, Job.id == Result.job_id)
+        .where(Job.sweep_id.in_(ids))
+    )
+    return jobs, {r.job_id: r for r in session.scalars(query)}
 
 
 def list_sweeps(db: Database, tenant: str, *, after: tuple[datetime, str] | None, limit: int) -> list[Sweep]:
@@ -407,13 +412,8 @@ def _owned(session: Session, job_id: str, attempt: int, owner: str) -> Job:
     return job
 
 
-def record_progress(
-    db: Database, job_id: str, attempt: int, owner: str, progress: dict[str, Any] | None
-) -> str:
-    """Store a progress report (None: only read the state); returns the job's state. Raises LeaseLost."""
-    if progress is None:
-        with db.read() as session:
-            return _owned(session, job_id, attempt, owner).state
+def record_progress(db: Database, job_id: str, attempt: int, owner: str, progress: dict[str, Any]) -> str:
+    """Store a progress report; returns the job's state. Raises LeaseLost."""
     with db.write() as session, session.begin():
         job = _owned(session, job_id, attempt, owner)
         job.progress, job.updated_at = progress, now()
@@ -466,12 +466,6 @@ def get_evaluation(db: Database, tenant: str, evaluation_id: str) -> Evaluation 
         )
 
 
-def count_by_state(db: Database) -> dict[str, int]:
-    with db.read() as session:
-        rows = session.execute(select(Job.state, func.count()).group_by(Job.state)).all()
-    return {state: n for state, n in rows}
-
-
 __all__ = [
     "IdempotencyConflict",
     "LeaseLost",
@@ -481,7 +475,6 @@ __all__ = [
     "cancel_job",
     "cancel_sweep",
     "claim_next",
-    "count_by_state",
     "create_evaluation",
     "create_job",
     "create_sweep",
@@ -498,6 +491,6 @@ __all__ = [
     "reap_expired",
     "record_progress",
     "requeue_owned",
+    "sweep_jobs",
     "sync_api_keys",
-    "tenant_of_key",
 ]

@@ -74,7 +74,6 @@ class _Reporter:
         self.last_check = -float("inf")
         self.last_element: object = self._UNSET
         self.latest: dict[str, Any] = {}
-        self.pending = False
 
     def elapsed(self) -> float:
         return time.monotonic() - self.start
@@ -91,7 +90,6 @@ class _Reporter:
             raise LeaseLost("the server process that owns this attempt is gone")
         self.latest = Progress.model_validate({**self.latest, **fields}).model_dump(exclude_none=True)
         self.latest.pop("elapsed_s", None)
-        self.pending = True
         elapsed = self.elapsed()
         if elapsed > item.timeout_s:
             raise JobTimeout(f"attempt exceeded job_timeout_s = {item.timeout_s:g} s")
@@ -100,7 +98,6 @@ class _Reporter:
             return
         self.last_check, self.last_element = elapsed, element
         state = record_progress(self.db, item.job_id, item.attempt, item.owner, self.snapshot())
-        self.pending = False
         if state == JobState.cancelling:
             raise JobCancelled(item.job_id)
 

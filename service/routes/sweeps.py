@@ -132,7 +132,9 @@ def sweeps_router(registry: KindRegistry, max_page_size: int = 100) -> APIRouter
         token = None
         if len(rows) > page_size:
             token = encode_page_token(rows[page_size - 1].created_at, rows[page_size - 1].id)
-        return SweepPage(items=[load(state, tenant, r.id) for r in rows[:page_size]], next_page_token=token)
+        jobs, results = store.sweep_jobs(state.db, [r.id for r in rows[:page_size]])
+        items = [sweep_out(r, jobs[r.id], results) for r in rows[:page_size]]
+        return SweepPage(items=items, next_page_token=token)
 
     @router.get(
         "/{sweep_id}", response_model=SweepOut, summary="A sweep: counts per state, results table when done"

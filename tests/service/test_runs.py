@@ -172,6 +172,8 @@ def test_sweep_runs_every_grid_point_and_tabulates_results(run_client: TestClien
             lambda **_: None,
         )
         assert row["fun"] == direct["fun"] and row["nit"] == direct["nit"]
+    listed = run_client.get("/v1/sweeps", params={"page_size": 100}).json()["items"]
+    assert [s for s in listed if s["id"] == sweep["id"]] == [done]  # the list shows what GET shows
 
 
 def test_long_polling_wakes_up_on_the_next_event(run_client: TestClient) -> None:
