@@ -116,9 +116,10 @@ def cache_key(model_version: str, inputs: Any) -> str:
     return digest.hexdigest()
 
 
-def source_version(*modules: ModuleType | str) -> str:
+def source_version(*modules: ModuleType | str, suffixes: Sequence[str] = (".py",)) -> str:
     """A model version from code: SHA-256 (first 16 hex digits) of the .py sources of the given modules or
-    packages (a package: every .py file under it), so any code change invalidates old entries."""
+    packages (a package: every .py file under it), so any code change invalidates old entries. Other
+    `suffixes` (e.g. `(".json", ".npz")`) hash a package's data files instead."""
     digest = hashlib.sha256()
     for module in modules:
         if isinstance(module, str):
@@ -126,7 +127,10 @@ def source_version(*modules: ModuleType | str) -> str:
 
             module = importlib.import_module(module)
         origin = Path(module.__file__ or "")
-        files = sorted(origin.parent.rglob("*.py")) if origin.name == "__init__.py" else [origin]
+        if origin.name == "__init__.py":
+            files = sorted(p for p in origin.parent.rglob("*") if p.suffix in suffixes)
+        else:
+            files = [origin]
         for path in files:
             digest.update(str(path.relative_to(origin.parent)).encode())
             digest.update(path.read_bytes())
@@ -175,10 +179,6 @@ class _CacheBase:
     def __len__(self) -> int:
         raise NotImplementedError
 
-    @property
-    def hit_rate(self) -> float | None:
-        return self.stats.as_progress()["cache_hit_rate"]
-
     def get(self, model_version: str, inputs: Any, default: Any = None) -> Any:
         key = cache_key(model_version, inputs)
         found = self.get_many([key])
@@ -214,15 +214,6 @@ class _CacheBase:
             self.put_many(fresh)
             found.update(fresh)
         return [found[key] for key in keys]
-
-    def memoize(self, fn: Callable[..., Any], model_version: str) -> Callable[..., Any]:
-        """`fn` with its calls (positional arguments) looked up in this cache first."""
-
-        def cached(*args: Any) -> Any:
-            return self.map(fn, *([a] for a in args), model_version=model_version)[0]
-
-        cached.__wrapped__ = fn  # type: ignore[attr-defined]
-        return cached
 
 
 class MemoryCache(_CacheBase):

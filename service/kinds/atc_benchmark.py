@@ -98,6 +98,11 @@ class AtcBenchmarkResult(BaseModel):
     reference: Reference | None = Field(None, description="the benchmark's published optimum, when known")
 
 
+_RESULT_FIELDS = ("x", "responses", "fun", "inconsistency", "nit", "nfev", "n_subproblem_solves", "success",
+                  "status", "message")
+_HISTORY_FIELDS = tuple(IterationSummary.model_fields)
+
+
 def run(spec: AtcBenchmarkRequest, progress: ProgressCallback) -> dict[str, Any]:
     bench = BENCHMARKS[spec.problem]
     problem = bench.make_problem()
@@ -132,25 +137,8 @@ def run(spec: AtcBenchmarkRequest, progress: ProgressCallback) -> dict[str, Any]
         "strategy": spec.strategy,
         "solver": spec.solver,
         "seed": spec.seed,
-        "x": out["x"],
-        "responses": out["responses"],
-        "fun": out["fun"],
-        "inconsistency": out["inconsistency"],
-        "nit": out["nit"],
-        "nfev": out["nfev"],
-        "n_subproblem_solves": out["n_subproblem_solves"],
-        "success": out["success"],
-        "status": out["status"],
-        "message": out["message"],
-        "history": [
-            {
-                "iteration": h["iteration"],
-                "objective": h["objective"],
-                "max_inconsistency": h["max_inconsistency"],
-                "subproblem_solves": h["subproblem_solves"],
-            }
-            for h in out["history"]
-        ],
+        **{k: out[k] for k in _RESULT_FIELDS},
+        "history": [{k: h[k] for k in _HISTORY_FIELDS} for h in out["history"]],
         "reference": reference,
     }
 

@@ -7,7 +7,6 @@ service already runs jobs in parallel processes, and a worker must not start a p
 
 from __future__ import annotations
 
-import hashlib
 import tempfile
 from pathlib import Path
 from typing import Any, Literal
@@ -23,22 +22,11 @@ from service.cache import source_version
 from service.kinds import JobKind, JobSpec, ProgressCallback
 from service.kinds.atc_support import atc_callback, caching_executor
 
-
-def _data_digest(*packages: str) -> str:
-    """SHA-256 (16 hex digits) of the data files the models read (tables, schedules, surrogate weights)."""
-    import importlib
-
-    digest = hashlib.sha256()
-    for name in packages:
-        root = Path(importlib.import_module(name).__file__).parent
-        for path in sorted(p for p in root.rglob("*") if p.suffix in {".json", ".csv", ".npz"}):
-            digest.update(str(path.relative_to(root)).encode())
-            digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
-
+DATA_SUFFIXES = (".json", ".csv", ".npz")
+"""The data files the models read (tables, schedules, surrogate weights)."""
 
 MODEL_VERSION = (f"truck/{source_version('atc', 'casestudy', 'models', 'surrogates')}/"
-                 f"{_data_digest('models', 'surrogates')}")
+                 f"{source_version('models', 'surrogates', suffixes=DATA_SUFFIXES)}")
 """Evaluation-cache version of a truck subproblem solve: any change to the code or data invalidates it."""
 
 
@@ -92,7 +80,7 @@ KIND = JobKind(
     summarize=summarize,
     plots=plots,
     meta={"budget_presets": {name: preset.model_dump() for name, preset in PRESETS.items()},
-          "batteries": ["pb", "li", "nimh"],
+          "batteries": list(data.BATTERIES),
           "vehicle_bounds": data.VEHICLE_BOUNDS, "vehicle_admissible": data.VEHICLE_ADMISSIBLE,
           "suspension_response_bounds": data.SUSPENSION_RESPONSE_BOUNDS,
           "engine_model_version": ENGINE_MODEL_VERSION},
