@@ -26,17 +26,18 @@ import tempfile
 import time
 
 MODES = ("serial", "pool", "dask")
-TRUCK_BATTERIES = ("pb", "li", "nimh")
 TRUCK_FE_TARGETS_MPG = (2.5, 3.0, 3.5)  # around seed 002's 3 mpg target
 
 
 def _grid(case: str, problem: str) -> tuple[str, dict, dict]:
     if case == "truck":
+        from casestudy.data import BATTERIES
+
         return (
             "truck",
             {"budget": "quick"},
             {
-                "battery": list(TRUCK_BATTERIES),
+                "battery": list(BATTERIES),
                 "targets": [{"fuel_economy_mpg": v} for v in TRUCK_FE_TARGETS_MPG],
             },
         )

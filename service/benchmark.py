@@ -14,7 +14,6 @@ Run: `truck-atc bench service [--clients 50 --submits 500 --seconds 5]` or `pyth
 from __future__ import annotations
 
 import argparse
-import asyncio
 import json
 import os
 import signal
@@ -26,7 +25,8 @@ import tempfile
 import time
 from pathlib import Path
 
-import httpx
+# asyncio and httpx are imported where used: `truck-atc` imports this module to register the suite, and
+# every command would otherwise pay for them at start-up.
 
 BODY = {"kind": "atc-benchmark", "problem": "geometric-programming", "strategy": "al-admm", "seed": 0}
 
@@ -43,6 +43,8 @@ def free_port() -> int:
 
 
 def start_server(data_dir: Path, port: int) -> subprocess.Popen:
+    import httpx
+
     env = {**os.environ, "TRUCK_ATC_RUNNER_ENABLED": "false", "TRUCK_ATC_MAX_QUEUED_JOBS": "1000000"}
     process = subprocess.Popen(
         [
@@ -81,6 +83,8 @@ class Connection:
         self.host, self.port = host, port
 
     async def __aenter__(self) -> Connection:
+        import asyncio
+
         self.reader, self.writer = await asyncio.open_connection(self.host, self.port)
         return self
 
@@ -103,6 +107,8 @@ class Connection:
 
 
 async def submit_latencies(url: tuple[str, int], count: int, concurrency: int) -> tuple[list[float], float]:
+    import asyncio
+
     latencies: list[float] = []
     remaining = iter(range(count))
 
@@ -123,6 +129,8 @@ async def submit_latencies(url: tuple[str, int], count: int, concurrency: int) -
 async def get_throughput(
     url: tuple[str, int], ids: list[str], concurrency: int, seconds: float, max_gets: int
 ) -> tuple[int, float, list[float]]:
+    import asyncio
+
     done, latencies = 0, []
     stop = time.perf_counter() + seconds
 
@@ -152,6 +160,8 @@ def report(label: str, latencies: list[float], wall: float) -> None:
 
 
 async def run(args: argparse.Namespace, port: int) -> None:
+    import httpx
+
     url = ("127.0.0.1", port)
     single, wall = await submit_latencies(url, args.submits, 1)
     report("POST /v1/jobs, 1 client", single, wall)
@@ -173,6 +183,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run_benchmark(args: argparse.Namespace) -> int:
     """Start a server, measure, print, stop the server."""
+    import asyncio
+
     with tempfile.TemporaryDirectory() as tmp:
         port = free_port()
         server = start_server(Path(tmp), port)

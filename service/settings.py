@@ -3,7 +3,7 @@
 One frozen `Settings` object is handed to `create_app(settings)`; nothing reads the environment after that,
 so tests and notebooks build their own. Examples: `TRUCK_ATC_DATABASE_URL=postgresql+psycopg://u@h/db`,
 `TRUCK_ATC_API_KEYS=alice:<key>,bob:sha256:<hex>`, `TRUCK_ATC_WORKERS=4`,
-`TRUCK_ATC_JOB_KINDS='["service.kinds.atc_benchmark:KIND", "casestudy.service_kind:KIND"]'` (JSON list).
+`TRUCK_ATC_JOB_KINDS='["service.kinds.atc_benchmark:KIND", "mypackage.kinds:KIND"]'` (JSON list).
 """
 
 from __future__ import annotations
@@ -15,8 +15,8 @@ from pydantic import Field, SecretStr, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 DEFAULT_JOB_KINDS: tuple[str, ...] = ("service.kinds.truck:KIND", "service.kinds.atc_benchmark:KIND")
-"""Import paths (`module:attribute`) of the job kinds registered by default. The truck case study adds
-its own path here (or through TRUCK_ATC_JOB_KINDS) without touching the infrastructure."""
+"""Import paths (`module:attribute`) of the job kinds registered by default. Another case study plugs in
+as one more path (here or through TRUCK_ATC_JOB_KINDS) without touching the infrastructure."""
 
 
 class Settings(BaseSettings):
