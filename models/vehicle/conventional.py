@@ -56,6 +56,7 @@ from models.vehicle.longitudinal import (
 )
 from models.vehicle.pgu import engine_inertia_kg_m2
 from models.vehicle.quasi_static import MISSED_FORCE_THRESHOLD_N, table_shadow
+from models.vehicle.simulate import DRIVER_I_MAX, DRIVER_KI, DRIVER_KP
 from models.vehicle.torque_converter import TorqueConverter, converter_torques, pump_speed_fast
 
 FORWARD_SUBSTEP_S = 0.05  # largest plant step of forward mode (engine / converter dynamics)
@@ -664,7 +665,7 @@ def _conv_kernel(
             en[C_ROLL] += f_roll * dx
             en[C_GRADE] += f_grade * dx
             if not quasi_static and not limited and short <= 0.0:
-                integ = min(max(integ + err * h, -5.0), 5.0)
+                integ = min(max(integ + err * h, -DRIVER_I_MAX), DRIVER_I_MAX)
             tmax_now = interp_uniform(w_e_new, w0, dw, t_full)
             pedal = min(max(t_e / tmax_now, 0.0), 1.0) if (f_cmd > 0.0 and tmax_now > 0.0) else 0.0
             w_e = w_e_new
@@ -724,8 +725,6 @@ def simulate_conventional(
 
     driver_gains: (Kp [1/s], Ki [1/s^2]) of the forward driver, default simulate.DRIVER_KP / DRIVER_KI.
     """
-    from models.vehicle.simulate import DRIVER_KI, DRIVER_KP
-
     kp, ki = (DRIVER_KP, DRIVER_KI) if driver_gains is None else map(float, driver_gains)
     if not (kp > 0 and ki >= 0):
         raise ValueError("simulate_conventional.driver_gains: need Kp > 0 and Ki >= 0")
