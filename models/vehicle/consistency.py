@@ -15,7 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-DEFAULT_GAINS = ((1.0, 0.1), (0.3, 0.02))  # (Kp 1/s, Ki 1/s^2): the shipped driver and a slack one
+from models.vehicle.simulate import DRIVER_KI, DRIVER_KP
+
+DEFAULT_GAINS = ((DRIVER_KP, DRIVER_KI), (0.3, 0.02))  # (Kp 1/s, Ki 1/s^2): the shipped driver, a slack one
 DEFAULT_DTS = (0.5, 1.0)
 
 
