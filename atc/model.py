@@ -57,9 +57,7 @@ class ElementModel:
 
     def link_weights(self) -> np.ndarray:
         """Initial-weight multipliers of this element's link components (1 where none was declared)."""
-        w = np.asarray(self.up_weights, dtype=float)
-        n = sum(s.stop - s.start for s in self.up_slices().values())
-        return w if w.size == n else np.ones(n)
+        return np.asarray(self.up_weights, dtype=float)
 
     def up_slices(self) -> dict[str, slice]:
         """Where each of `up_keys` sits in this element's link vector."""
@@ -135,15 +133,6 @@ class ElementModel:
         """The parent's copies (targets) for the link to `child`, in the child's `up_keys` order."""
         keys = dict(self.child_keys)[child]
         return np.concatenate([np.atleast_1d(np.asarray(values[k], dtype=float)) for k in keys])
-
-
-def link_labels(model: ElementModel, sizes: Mapping[str, int]) -> list[str]:
-    """Component labels of a child's link vector (e.g. ``["z3", "z11"]`` or ``["map[0]", ...]``)."""
-    labels: list[str] = []
-    for k in model.up_keys:
-        n = sizes[k]
-        labels.extend([k] if n == 1 else [f"{k}[{i}]" for i in range(n)])
-    return labels
 
 
 @dataclass(frozen=True)
