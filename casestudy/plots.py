@@ -9,8 +9,6 @@ import numpy as np
 
 from casestudy.result import CaseResult
 
-MPH_PER_M_S = 1.0 / 0.44704  # exact (1 mph = 0.44704 m/s)
-
 
 def _plt():
     import matplotlib
@@ -21,25 +19,29 @@ def _plt():
     return plt
 
 
+def _save(fig, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    _plt().close(fig)
+    return path
+
+
 def schedule_figure(schedule: str, path: Path) -> Path:
     """Figures 16-17: desired speed vs time, and road elevation and grade vs distance."""
     from models.vehicle import load_schedule
+    from models.vehicle.schedule import MPH_TO_M_S
 
     plt = _plt()
     s = load_schedule(schedule)
     fig, ax = plt.subplots(3, 1, figsize=(8, 8))
-    ax[0].plot(s.time_s, s.speed_m_s * MPH_PER_M_S)
+    ax[0].plot(s.time_s, s.speed_m_s / MPH_TO_M_S)
     ax[0].set(xlabel="time [s]", ylabel="desired speed [mph]", title=f"Drive schedule ({s.name})")
-    x, g = np.asarray(s.profile_distance_m), np.asarray(s.grade)
-    elev = np.concatenate([[0.0], np.cumsum(0.5 * (g[1:] + g[:-1]) * np.diff(x))])
-    ax[1].plot(x / 1e3, elev)
+    x = np.asarray(s.profile_distance_m)
+    ax[1].plot(x / 1e3, s.elevation_m)
     ax[1].set(xlabel="distance [km]", ylabel="elevation [m]", title="Road profile")
-    ax[2].plot(x / 1e3, 100.0 * g)
+    ax[2].plot(x / 1e3, 100.0 * np.asarray(s.grade))
     ax[2].set(xlabel="distance [km]", ylabel="grade [%]")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def attributes_figure(results: Sequence[CaseResult], path: Path) -> Path:
@@ -62,10 +64,7 @@ def attributes_figure(results: Sequence[CaseResult], path: Path) -> Path:
     ax.set_xticks(np.arange(len(names)) + 0.4 - width / 2, labels)
     ax.set(ylabel="attribute / target", title="Normalised vehicle attributes (Figure 19)")
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def engine_match_figure(result: CaseResult, path: Path) -> Path:
@@ -95,10 +94,7 @@ def engine_match_figure(result: CaseResult, path: Path) -> Path:
         title=f"fuelling curves (timing {result.injection_timing_deg:.0f} deg)",
     )
     ax[2].legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def convergence_figure(results: Sequence[CaseResult], path: Path) -> Path:
@@ -121,10 +117,7 @@ def convergence_figure(results: Sequence[CaseResult], path: Path) -> Path:
     ax[1].set(xlabel="ATC iteration", ylabel="vehicle objective", title="Objective")
     ax[0].legend(fontsize=7)
     ax[1].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def write_plots(results: CaseResult | Sequence[CaseResult], directory: str | Path) -> list[Path]:
