@@ -51,6 +51,10 @@ _ELEMENT_KEYS = {
 }
 
 
+# the element fields that are lists of declarations, built in this order
+_PARTS = {"variables": Variable, "responses": Response, "targets": Target, "constraints": Constraint}
+
+
 def _build(cls: type, data: Mapping[str, Any], element: str, fld: str):
     if not isinstance(data, Mapping):
         raise DeclarationError(element, fld, f"must be an object, got {type(data).__name__}")
@@ -79,22 +83,14 @@ def element_from_dict(data: Mapping[str, Any]) -> Element:
     analysis = data.get("analysis")
     if analysis is not None and not isinstance(analysis, str):
         raise DeclarationError(name, "analysis", "must be an import path string 'package.module:function'")
+    parts = {
+        key: tuple(_build(cls, item, name, f"{key}[{i}]") for i, item in enumerate(data.get(key, ())))
+        for key, cls in _PARTS.items()
+    }
     return Element(
         name=name,
-        variables=tuple(
-            _build(Variable, v, name, f"variables[{i}]") for i, v in enumerate(data.get("variables", ()))
-        ),
-        responses=tuple(
-            _build(Response, r, name, f"responses[{i}]") for i, r in enumerate(data.get("responses", ()))
-        ),
+        **parts,
         analysis=analysis,
-        targets=tuple(
-            _build(Target, t, name, f"targets[{i}]") for i, t in enumerate(data.get("targets", ()))
-        ),
-        constraints=tuple(
-            _build(Constraint, c, name, f"constraints[{i}]")
-            for i, c in enumerate(data.get("constraints", ()))
-        ),
         objective=data.get("objective"),
         children=tuple(element_from_dict(c) for c in data.get("children", ())),
         linking=tuple(data.get("linking", ())),
