@@ -19,7 +19,7 @@ import numpy as np
 import atc
 from atc.solvers import FEASIBILITY_TOL  # absolute: a constraint met to the solvers' precision
 from casestudy import data, levels
-from casestudy.problem import build_problem, compromise_timing, engine_start, solver_setup
+from casestudy.problem import build_problem, compromise_timing, solver_setup
 from casestudy.result import (
     AttributeRow,
     CaseResult,
@@ -298,4 +298,4 @@ def run_case(
     )
 
 
-__all__ = ["engine_start", "run_case", "solve_case"]
+__all__ = ["run_case", "solve_case"]
