@@ -34,6 +34,13 @@ class ProblemError(Exception):
         self.status, self.detail, self.slug, self.errors, self.headers = status, detail, slug, errors, headers
 
 
+def field_problem(field: str, rule: str, message: str, *, slug: str = "validation") -> ProblemError:
+    """A 422 about one field: detail `field: message`, and that one entry in `errors`."""
+    return ProblemError(
+        422, f"{field}: {message}", slug=slug, errors=[FieldError(field=field, rule=rule, message=message)]
+    )
+
+
 def problem_response(
     request: Request | None,
     status: int,
@@ -77,14 +84,18 @@ def _field_errors(exc: RequestValidationError, union_tags: frozenset[str]) -> li
     return errors
 
 
+def summarize(errors: list[FieldError]) -> str:
+    """A validation problem's `detail`: its first five field errors, `field: message (rule)` each."""
+    return "; ".join(f"{e.field}: {e.message} ({e.rule})" for e in errors[:5])
+
+
 async def _on_validation(request: Request, exc: RequestValidationError) -> JSONResponse:
     errors = _field_errors(exc, getattr(request.app.state, "union_tags", frozenset()))
     if any(e.rule == "json_invalid" for e in errors):
         return problem_response(
             request, 400, "the body is not valid JSON", slug="malformed-json", errors=errors
         )
-    summary = "; ".join(f"{e.field}: {e.message} ({e.rule})" for e in errors[:5])
-    return problem_response(request, 422, summary, slug="validation", errors=errors)
+    return problem_response(request, 422, summarize(errors), slug="validation", errors=errors)
 
 
 async def _on_http(request: Request, exc: StarletteHTTPException) -> JSONResponse:

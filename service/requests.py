@@ -8,7 +8,7 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import Discriminator, Tag, ValidationError, create_model
 
 from service.kinds import JobKind, JobSpec, KindRegistry
-from service.problems import ProblemError
+from service.problems import ProblemError, field_problem, summarize
 from service.schemas import FieldError
 from service.settings import Settings
 
@@ -58,12 +58,7 @@ def check_budget(kind: JobKind, spec: JobSpec, settings: Settings, where: str = 
     field, evaluations = kind.budget(spec)
     if evaluations > settings.max_job_budget:
         message = f"{field} = {evaluations} is above the service's max_job_budget = {settings.max_job_budget}"
-        raise ProblemError(
-            422,
-            f"{where}.{field}: {message}",
-            slug="budget-too-large",
-            errors=[FieldError(field=f"{where}.{field}", rule="max_job_budget", message=message)],
-        )
+        raise field_problem(f"{where}.{field}", "max_job_budget", message, slug="budget-too-large")
 
 
 def validate_spec(kind: JobKind, data: dict[str, Any], where: str) -> JobSpec:
@@ -75,5 +70,4 @@ def validate_spec(kind: JobKind, data: dict[str, Any], where: str) -> JobSpec:
             FieldError(field=".".join([where, *(str(p) for p in e["loc"])]), rule=e["type"], message=e["msg"])
             for e in exc.errors()
         ]
-        detail = "; ".join(f"{e.field}: {e.message} ({e.rule})" for e in errors[:5])
-        raise ProblemError(422, detail, slug="validation", errors=errors) from exc
+        raise ProblemError(422, summarize(errors), slug="validation", errors=errors) from exc

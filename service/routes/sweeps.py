@@ -10,45 +10,36 @@ from fastapi import APIRouter, Query, Response
 from service import store
 from service.deps import State, Tenant
 from service.kinds import KindRegistry
-from service.problems import LOCATION, ProblemError, problem_responses
+from service.problems import LOCATION, ProblemError, field_problem, problem_responses
 from service.requests import check_budget, validate_spec
 from service.routes.common import decode_page_token, encode_page_token
 from service.routes.jobs import queue_full
-from service.schemas import FINISHED_STATES, FieldError, JobState, SweepOut, SweepPage, SweepRequest
-
-
-def _unprocessable(field: str, rule: str, message: str) -> ProblemError:
-    return ProblemError(
-        422,
-        f"{field}: {message}",
-        slug="validation",
-        errors=[FieldError(field=field, rule=rule, message=message)],
-    )
+from service.schemas import FINISHED_STATES, JobState, SweepOut, SweepPage, SweepRequest
 
 
 def expand(request: SweepRequest, registry: KindRegistry, state: State) -> tuple[str, list[store.NewJob]]:
     """Validate the grid and return the kind and one job per grid point (in row-major order)."""
     kind_name = request.kind or registry.default
     if kind_name not in registry:
-        raise _unprocessable("body.kind", "invalid_kind", f"kind must be one of {registry.names()}")
+        raise field_problem("body.kind", "invalid_kind", f"kind must be one of {registry.names()}")
     kind = registry[kind_name]
     fields = kind.request_model.model_fields
     for key, values in request.grid.items():
         if key == "kind" or key not in fields:
-            raise _unprocessable(
+            raise field_problem(
                 f"body.grid.{key}", "unknown_field", f"{kind_name} jobs have no field {key!r}"
             )
         if not values:
-            raise _unprocessable(f"body.grid.{key}", "too_short", "give at least one value")
+            raise field_problem(f"body.grid.{key}", "too_short", "give at least one value")
         if key in request.base:
-            raise _unprocessable(f"body.grid.{key}", "duplicate_field", "the field is in base as well")
+            raise field_problem(f"body.grid.{key}", "duplicate_field", "the field is in base as well")
     if "kind" in request.base:
-        raise _unprocessable("body.base.kind", "extra_forbidden", "give the kind once, as body.kind")
+        raise field_problem("body.base.kind", "extra_forbidden", "give the kind once, as body.kind")
     size = 1
     for values in request.grid.values():
         size *= len(values)
     if size > state.settings.max_sweep_jobs:
-        raise _unprocessable(
+        raise field_problem(
             "body.grid",
             "max_sweep_jobs",
             f"{size} grid points, above max_sweep_jobs = {state.settings.max_sweep_jobs}",

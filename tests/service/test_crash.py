@@ -7,7 +7,6 @@ from __future__ import annotations
 import json
 import os
 import signal
-import socket
 import sqlite3
 import subprocess
 import sys
@@ -17,17 +16,12 @@ from pathlib import Path
 import httpx
 import pytest
 
+from service.benchmark import free_port
 from tests.service.conftest import TEST_KINDS
 from tests.service.jobkinds import MinimizeRequest
 from tests.service.jobkinds import run as run_minimize
 
 REPO = Path(__file__).resolve().parents[2]
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 class Server:
