@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 from collections.abc import Sequence
 
@@ -66,12 +67,17 @@ def main_atc(argv: Sequence[str] | None = None) -> int:
     return _run_atc(parser.parse_args(argv))
 
 
-SUITES: list = []
-SUITES.append(__import__("service.commands.suspension", fromlist=["register_bench"]).register_bench)
-SUITES.append(__import__("models.vehicle.benchmark", fromlist=["register_bench"]).register_bench)
-SUITES.append(__import__("service.commands.engine", fromlist=["register_bench"]).register_bench)
-SUITES.append(__import__("service.benchmark", fromlist=["register_bench"]).register_bench)
-SUITES.append(__import__("service.commands.surrogates", fromlist=["register_bench"]).register_bench)
-SUITES.append(__import__("models.vehicle.ride.benchmark", fromlist=["register_bench"]).register_bench)
-SUITES.append(register_atc)
-SUITES.append(__import__("models.vehicle.benchmark_modes", fromlist=["register_bench"]).register_bench)
+def _suite(module: str):
+    return importlib.import_module(module).register_bench
+
+
+SUITES = [
+    _suite("service.commands.suspension"),
+    _suite("models.vehicle.benchmark"),
+    _suite("service.commands.engine"),
+    _suite("service.benchmark"),
+    _suite("service.commands.surrogates"),
+    _suite("models.vehicle.ride.benchmark"),
+    register_atc,
+    _suite("models.vehicle.benchmark_modes"),
+]
