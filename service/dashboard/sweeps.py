@@ -16,7 +16,7 @@ from service.dashboard.compare import MAX_COMPARED
 from service.dashboard.render import PAGE_SIZE, PageError, Pages, page_of, page_start, svg
 from service.dashboard.session import Viewer
 from service.deps import State
-from service.routes.sweeps import sweep_out
+from service.routes.sweeps import sweep_out, table_rows
 from service.schemas import FINISHED_STATES
 
 PREFERRED_METRICS = ("fuel_economy_mpg", "absorbed_power_w", "speed_degradation_pct", "inconsistency")
@@ -40,21 +40,6 @@ class SweepLine:
         unfinished = sum(n for s, n in counts.items() if s not in FINISHED_STATES)
         return cls(sweep.id, sweep.kind, list(sweep.request.get("grid", {})), total, counts,
                    "running" if unfinished else "finished", sweep.created_at)
-
-
-def sweep_rows(sweep: Any, jobs: list[Any], results: dict[str, Any]) -> list[dict[str, Any]]:
-    """One row per job, finished or not: its grid values, state, and its result summary once succeeded."""
-    keys = list(sweep.request.get("grid", {}))
-    rows = []
-    for job in jobs:
-        row: dict[str, Any] = {"job_id": job.id, **{k: job.spec.get(k) for k in keys},
-                               "state": str(job.state)}
-        if job.id in results:
-            row.update(results[job.id].summary)
-        if job.error:
-            row["error"] = job.error
-        rows.append(row)
-    return rows
 
 
 def sweeps_pages(pages: Pages) -> APIRouter:
@@ -83,7 +68,7 @@ def sweeps_pages(pages: Pages) -> APIRouter:
         sweep, jobs, results = found
         grid: dict[str, list[Any]] = sweep.request.get("grid", {})
         fields = list(grid)
-        rows = sweep_rows(sweep, jobs, results)
+        rows = table_rows(sweep, jobs, results)
         metrics = views.numeric_columns(rows, exclude=fields)
         default_metric = next((m for m in PREFERRED_METRICS if m in metrics), metrics[0] if metrics else None)
         metric = metric or default_metric

@@ -54,22 +54,26 @@ def expand(request: SweepRequest, registry: KindRegistry, state: State) -> tuple
     return kind_name, jobs
 
 
+def table_rows(sweep, jobs, results) -> list[dict[str, Any]]:
+    """One row per job: its grid values, state, its result summary once succeeded, and its error."""
+    keys = list(sweep.request.get("grid", {}))
+    rows = []
+    for job in jobs:
+        row: dict[str, Any] = {"job_id": job.id, **{k: job.spec.get(k) for k in keys}, "state": job.state}
+        if job.id in results:
+            row.update(results[job.id].summary)
+        if job.error:
+            row["error"] = job.error
+        rows.append(row)
+    return rows
+
+
 def sweep_out(sweep, jobs, results) -> SweepOut:
     counts = {s.value: 0 for s in JobState}
     for job in jobs:
         counts[job.state] += 1
     finished = all(job.state in FINISHED_STATES for job in jobs)
-    table = None
-    if finished:
-        keys = list(sweep.request.get("grid", {}))
-        table = []
-        for job in jobs:
-            row: dict[str, Any] = {"job_id": job.id, **{k: job.spec.get(k) for k in keys}, "state": job.state}
-            if job.id in results:
-                row.update(results[job.id].summary)
-            if job.error:
-                row["error"] = job.error
-            table.append(row)
+    table = table_rows(sweep, jobs, results) if finished else None
     return SweepOut(
         id=sweep.id,
         kind=sweep.kind,
